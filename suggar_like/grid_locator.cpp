@@ -1,0 +1,143 @@
+#include "suggar_like/grid_locator.hpp"
+
+#include <nanoflann.hpp>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace towtank::connectivity {
+
+namespace {
+constexpr int kHintSteps = 24;
+constexpr int kTreeSteps = 64;
+constexpr double kInsideTolerance = 1e-10;
+}  // namespace
+
+// nanoflann reads the block's coordinate arrays in place: no copy of the points.
+struct GridLocator::Tree {
+  struct Points {
+    const StructuredBlock& b;
+    std::size_t kdtree_get_point_count() const { return b.point_count(); }
+    double kdtree_get_pt(std::size_t n, std::size_t axis) const {
+      return axis == 0 ? b.x()[n] : (axis == 1 ? b.y()[n] : b.z()[n]);
+    }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, 3, std::uint32_t>;
+  Points points;
+  Index index;
+  explicit Tree(const StructuredBlock& b) : points{b}, index(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    index.buildIndex();
+  }
+};
+
+GridLocator::GridLocator(const StructuredBlock& block, bool periodic_j)
+    : block_(block), periodic_j_(periodic_j), planar_(block.is_planar()) {
+  cells_ = {std::max(block.ni() - 1, 1), std::max(block.nj() - 1, 1), planar_ ? 1 : std::max(block.nk() - 1, 1)};
+  const auto box = block.bounding_box();
+  const double pad = 1e-9 * std::max(1.0, (box[1] - box[0]).norm());
+  box_lo_ = box[0] - Eigen::Vector3d::Constant(pad);
+  box_hi_ = box[1] + Eigen::Vector3d::Constant(pad);
+  min_measure_ = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < cells_[2]; ++k)
+    for (int j = 0; j < cells_[1]; ++j)
+      for (int i = 0; i < cells_[0]; ++i) min_measure_ = std::min(min_measure_, cell_measure({i, j, k}));
+}
+
+GridLocator::~GridLocator() = default;
+
+bool GridLocator::in_box(const Eigen::Vector3d& p) const {
+  const int n = planar_ ? 2 : 3;
+  for (int a = 0; a < n; ++a)
+    if (p[a] < box_lo_[a] || p[a] > box_hi_[a]) return false;
+  return true;
+}
+
+CellCorners GridLocator::corners(const IJK& c) const {
+  CellCorners cell;
+  cell.planar = planar_;
+  const int n = planar_ ? 4 : 8;
+  for (int q = 0; q < n; ++q) cell.x[q] = block_.point(c.i + (q & 1), c.j + ((q >> 1) & 1), c.k + (q >> 2));
+  return cell;
+}
+
+double GridLocator::point_measure(int i, int j, int k) const {
+  auto diff = [&](int axis) {
+    std::array<int, 3> lo{i, j, k}, hi{i, j, k};
+    const int n = block_.dims()[axis];
+    if (n < 2) return Eigen::Vector3d(Eigen::Vector3d::UnitZ());
+    if (lo[axis] > 0) --lo[axis];
+    if (hi[axis] < n - 1) ++hi[axis];
+    const double span = hi[axis] - lo[axis];
+    return Eigen::Vector3d((block_.point(hi[0], hi[1], hi[2]) - block_.point(lo[0], lo[1], lo[2])) / span);
+  };
+  Eigen::Matrix3d J;
+  J.col(0) = diff(0);
+  J.col(1) = diff(1);
+  J.col(2) = planar_ ? Eigen::Vector3d(Eigen::Vector3d::UnitZ()) : diff(2);
+  return std::abs(J.determinant());
+}
+
+bool GridLocator::move(IJK& c, const Eigen::Vector3d& xi) const {
+  const IJK before = c;
+  std::array<int, 3> idx{c.i, c.j, c.k};
+  const int axes = planar_ ? 2 : 3;
+  for (int a = 0; a < axes; ++a) {
+    int d = 0;
+    if (xi[a] < -kInsideTolerance) d = xi[a] < -1 ? -2 : -1;
+    if (xi[a] > 1 + kInsideTolerance) d = xi[a] > 2 ? 2 : 1;
+    idx[a] += d;
+    if (a == 1 && periodic_j_) {
+      idx[a] = ((idx[a] % cells_[1]) + cells_[1]) % cells_[1];
+    } else {
+      idx[a] = std::clamp(idx[a], 0, cells_[a] - 1);
+    }
+  }
+  c = {idx[0], idx[1], idx[2]};
+  return !(c == before);
+}
+
+std::optional<CellHit> GridLocator::walk(const Eigen::Vector3d& p, IJK c, int max_steps) const {
+  for (int step = 0; step < max_steps; ++step) {
+    Inversion inv = newton_trilinear(corners(c), p);
+    // Far from the cell the clamped iteration need not converge, but it points the way; near the
+    // cell a failed plain iteration (a distorted cell) gets the damped one.
+    if (!inv.converged && inside_unit_cell(inv.xi, planar_, 0.1)) inv = invert_trilinear(corners(c), p);
+    if (inv.converged && inside_unit_cell(inv.xi, planar_, kInsideTolerance)) return CellHit{c, inv.xi};
+    if (!move(c, inv.xi)) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+IJK GridLocator::nearest_point(const Eigen::Vector3d& p) const {
+  std::call_once(tree_once_, [this] { tree_ = std::make_unique<Tree>(block_); });
+  std::uint32_t n = 0;
+  double d2 = 0;
+  const double q[3] = {p[0], p[1], planar_ ? block_.z()[0] : p[2]};
+  tree_->index.knnSearch(q, 1, &n, &d2);
+  return block_.ijk(n);
+}
+
+std::optional<CellHit> GridLocator::locate(const Eigen::Vector3d& p, const IJK* hint) const {
+  if (!in_box(p)) return std::nullopt;
+  if (hint != nullptr)
+    if (auto hit = walk(p, *hint, kHintSteps)) return hit;
+  const IJK n = nearest_point(p);
+  // The nearest point is a corner of up to eight cells; start from the one it is the lower corner
+  // of, then from the one it is the upper corner of.
+  auto clamp_cell = [&](int i, int j, int k) {
+    return IJK{std::clamp(i, 0, cells_[0] - 1), std::clamp(j, 0, cells_[1] - 1), std::clamp(k, 0, cells_[2] - 1)};
+  };
+  const IJK up = clamp_cell(n.i, n.j, n.k), down = clamp_cell(n.i - 1, n.j - 1, n.k - 1);
+  if (auto hit = walk(p, up, kTreeSteps)) return hit;
+  if (!(down == up))
+    if (auto hit = walk(p, down, kTreeSteps)) return hit;
+  return std::nullopt;
+}
+
+}  // namespace towtank::connectivity

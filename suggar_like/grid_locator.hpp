@@ -1,0 +1,60 @@
+#pragma once
+// Donor search in one structured block: which cell contains a point, and where in it.
+//
+// A search walks the cells from a starting cell: invert the cell's trilinear map (Newton), and
+// when the parametric point lies outside the unit cell, step towards it (up to two cells per axis
+// and step) until the cell contains the point or the walk leaves the block. The start is a hint
+// (the donor of the previous point, or of the same point at the last assembly) and, when that walk
+// fails, the cell at the grid point nearest to the query (a k-d tree over the grid points,
+// nanoflann, built on first use). Across an O-grid seam (j_min == j_max) the walk wraps around.
+#include <Eigen/Core>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "shared/structured_block.hpp"
+#include "suggar_like/trilinear_cell.hpp"
+
+namespace towtank::connectivity {
+
+struct CellHit {
+  IJK cell;  // the lower corner of the donor cell
+  Eigen::Vector3d xi;
+};
+
+class GridLocator {
+ public:
+  GridLocator(const StructuredBlock& block, bool periodic_j);
+  ~GridLocator();
+  GridLocator(const GridLocator&) = delete;
+  GridLocator& operator=(const GridLocator&) = delete;
+
+  // `p` in the block's stored coordinates; `hint`, when given, a cell to start from.
+  std::optional<CellHit> locate(const Eigen::Vector3d& p, const IJK* hint = nullptr) const;
+
+  CellCorners corners(const IJK& cell) const;
+  double cell_measure(const IJK& cell) const { return connectivity::cell_measure(corners(cell)); }
+  // |det(dx/d(i,j,k))| at a grid point from index differences (one-sided at the block's faces).
+  double point_measure(int i, int j, int k) const;
+  double min_cell_measure() const { return min_measure_; }
+  bool in_box(const Eigen::Vector3d& p) const;
+  int cells(int axis) const { return cells_[axis]; }
+  const StructuredBlock& block() const { return block_; }
+
+ private:
+  struct Tree;
+  std::optional<CellHit> walk(const Eigen::Vector3d& p, IJK start, int max_steps) const;
+  IJK nearest_point(const Eigen::Vector3d& p) const;
+  bool move(IJK& c, const Eigen::Vector3d& xi) const;
+
+  const StructuredBlock& block_;
+  bool periodic_j_;
+  bool planar_;
+  std::array<int, 3> cells_;
+  Eigen::Vector3d box_lo_, box_hi_;
+  double min_measure_ = 0;
+  mutable std::once_flag tree_once_;
+  mutable std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace towtank::connectivity
