@@ -292,7 +292,8 @@ void ConnectivityEngine::set_statuses(std::size_t g) {
     for (int j = 0; j < b.nj(); ++j)
       for (int i = 0; i < b.ni(); ++i) {
         const std::size_t n = b.index(i, j, k);
-        if (s.status[n] != kReceptor) continue;
+        // An overset-face point that no grid covers stays a receptor: it is an orphan, listed.
+        if (s.status[n] != kReceptor || (s.flags[n] & kUncovered)) continue;
         if (!any_in_stencil(b, periodic, i, j, k, [&](std::size_t q) { return s.status[q] == kField; })) s.status[n] = kHole;
       }
   if (periodic)

@@ -9,7 +9,8 @@
 //    searched in grid h only when it must have a donor (an overset fringe, or near a hole), when h
 //    could be finer there (h's finest cell is finer than the point's), or, for a grid with overset
 //    faces, until some grid is found to cover it: a point of such a grid that no other grid covers
-//    is outside the domain and becomes a hole.
+//    is outside the domain and becomes a hole, except on its overset fringe, where it is an orphan
+//    (so grids that do not overlap are reported, not silently blanked).
 // 3. Decisions (implicit hole cutting / overlap minimisation): receptors are the points within
 //    `fringe_layers` of an overset face and the points a finer grid can serve; field points whose
 //    stencil reaches a hole become receptors; receptors whose stencil reaches no field point become

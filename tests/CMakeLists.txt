@@ -17,8 +17,10 @@ add_executable(unit_tests
   test_propeller.cpp
   test_hdf5_checkpoint.cpp
   test_flow_2d.cpp
+  test_connectivity_geometry.cpp
+  test_connectivity_assembly.cpp
 )
-target_link_libraries(unit_tests PRIVATE towtank_solver Catch2::Catch2 towtank_warnings)
+target_link_libraries(unit_tests PRIVATE towtank_solver towtank_connectivity Catch2::Catch2 towtank_warnings)
 target_compile_definitions(unit_tests PRIVATE TOWTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(unit_tests)
 
