@@ -60,16 +60,19 @@ ConnectivityEngine::ConnectivityEngine(const Assembly& assembly) : assembly_(ass
       throw InputError(assembly_.source + ": grid '" + g.block.name() + "' has more than 2^32 cells; split it");
     locators_.push_back(std::make_unique<GridLocator>(g.block, g.periodic_j()));
   }
+  const std::int64_t grids = std::int64_t(n);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::int64_t g = 0; g < grids; ++g) locators_[std::size_t(g)]->build_tree();
   std::map<std::string, std::vector<std::size_t>> walls;
   for (std::size_t g = 0; g < n; ++g)
     if (assembly_.grids[g].has_face(FaceKind::Wall)) walls[assembly_.grids[g].object].push_back(g);
-  for (const auto& [object, grids] : walls) {
+  for (const auto& [object, wall_grids] : walls) {
     std::vector<const AssemblyGrid*> ptrs;
-    Body b{object, {}, grids.front(), std::vector<bool>(n, false)};
-    for (std::size_t g : grids) {
+    Body b{object, {}, wall_grids.front(), std::vector<bool>(n, false)};
+    for (std::size_t g : wall_grids) {
       ptrs.push_back(&assembly_.grids[g]);
       b.bounds[g] = true;
-      if (assembly_.grids[g].motion != assembly_.grids[grids.front()].motion)
+      if (assembly_.grids[g].motion != assembly_.grids[wall_grids.front()].motion)
         throw InputError(assembly_.source + ": the wall grids of object '" + object + "' move differently");
     }
     b.surface = BodySurface::from_walls(object.empty() ? std::string("(earth frame)") : object, ptrs, assembly_.source);
@@ -184,8 +187,12 @@ void ConnectivityEngine::search_grid(std::size_t g, const std::vector<RigidTrans
   const bool needs_cover = assembly_.grids[g].has_face(FaceKind::Overset);
   const double ratio = assembly_.finer_ratio;
   std::vector<RigidTransform> to(assembly_.grids.size());
-  for (int h : s.search_order) to[h] = t[h].inverse() * t[g];
   const bool has_previous = !s.previous_start.empty();
+  std::vector<RigidTransform> previous_to(assembly_.grids.size());
+  for (int h : s.search_order) {
+    to[h] = t[h].inverse() * t[g];
+    if (has_previous) previous_to[h] = previous_transforms_[h].inverse() * previous_transforms_[g];
+  }
   // A finer cell can take a point over only where its own grid computes: none of its corners is
   // in that grid's overset fringe or inside a body.
   auto serves = [&](int h, const IJK& cell) {
@@ -225,22 +232,50 @@ void ConnectivityEngine::search_grid(std::size_t g, const std::vector<RigidTrans
           const Eigen::Vector3d xh = to[h].apply(x);
           if (!loc.in_box(xh)) continue;
           const IJK* hint = has_last[h] ? &last[h] : nullptr;
+          const Eigen::Vector3d* hint_xi = nullptr;
           IJK previous;
+          Eigen::Vector3d previous_xi;
+          double missed_by = -1;
           if (has_previous)
-            for (std::uint32_t c = s.previous_start[n]; c < s.previous_start[n + 1]; ++c)
-              if (s.previous[c].grid == h) {
-                previous = cell_ijk(loc, s.previous[c].cell);
-                hint = &previous;
+            for (std::uint32_t c = s.previous_start[n]; c < s.previous_start[n + 1]; ++c) {
+              const Candidate& pc = s.previous[c];
+              if (pc.grid != h) continue;
+              if (pc.cell == kMiss) {
+                missed_by = pc.measure;
+                continue;
               }
+              previous = cell_ijk(loc, pc.cell);
+              previous_xi = pc.xi_vector();
+              hint = &previous;
+              hint_xi = &previous_xi;
+            }
+          if (missed_by >= 0) {
+            // Last time the point was at least `missed_by` from every point of h; it has moved by
+            // `shift` in h's frame since, so it is at least missed_by - shift away now.
+            const double bound = missed_by - (xh - previous_to[h].apply(x)).norm();
+            if (bound > loc.max_cell_diameter()) {
+              mine.push_back({n, Candidate{kMiss, std::int16_t(h), float(bound), {0, 0, 0}}});
+              ++count[n + 1];
+              continue;
+            }
+          }
           ++searches;
-          const auto hit = loc.locate(xh, hint);
-          if (!hit) continue;
+          double nearest = -1;
+          const auto hit = loc.locate(xh, hint, hint_xi, &nearest);
+          if (!hit) {
+            if (nearest > 0) {
+              mine.push_back({n, Candidate{kMiss, std::int16_t(h), std::nextafter(float(nearest), 0.0f), {0, 0, 0}}});
+              ++count[n + 1];
+            }
+            continue;
+          }
           last[h] = hit->cell;
           has_last[h] = true;
           covered = true;
           const double m = loc.cell_measure(hit->cell);
           if (m < ratio * measure && serves(h, hit->cell)) f |= kFiner;
-          mine.push_back({n, Candidate{cell_number(loc, hit->cell), std::int16_t(h), float(m)}});
+          const std::array<float, 3> xi{float(hit->xi[0]), float(hit->xi[1]), float(hit->xi[2])};
+          mine.push_back({n, Candidate{cell_number(loc, hit->cell), std::int16_t(h), float(m), xi}});
           ++count[n + 1];
         }
         if (needs_cover && !covered) f |= kUncovered;
@@ -278,7 +313,11 @@ void ConnectivityEngine::set_statuses(std::size_t g) {
   }
   // Field points whose stencil reaches a hole become receptors (converting them makes no holes,
   // so the sweep can work in place); then receptors whose stencil reaches no field point are holes.
-  for (int k = 0; k < b.nk(); ++k)
+  // In parallel over k: the first sweep reads only holes and writes no hole, the second reads only
+  // field points and changes none.
+  const int nk = b.nk();
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < nk; ++k)
     for (int j = 0; j < b.nj(); ++j)
       for (int i = 0; i < b.ni(); ++i) {
         const std::size_t n = b.index(i, j, k);
@@ -288,7 +327,8 @@ void ConnectivityEngine::set_statuses(std::size_t g) {
           s.flags[n] |= kHoleFringe;
         }
       }
-  for (int k = 0; k < b.nk(); ++k)
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < nk; ++k)
     for (int j = 0; j < b.nj(); ++j)
       for (int i = 0; i < b.ni(); ++i) {
         const std::size_t n = b.index(i, j, k);
@@ -306,12 +346,16 @@ bool ConnectivityEngine::choose_donors(std::size_t g) {
   const std::size_t np = s.status.size();
   s.chosen.assign(np, -1);
   bool changed = false;
-  for (std::size_t n = 0; n < np; ++n) {
+  const std::int64_t points = std::int64_t(np);
+#pragma omp parallel for schedule(dynamic, 4096) reduction(|| : changed)
+  for (std::int64_t p = 0; p < points; ++p) {
+    const std::size_t n = std::size_t(p);
     if (s.status[n] != kReceptor) continue;
     int best = -1;
     std::pair<int, float> best_rank{2, 0.0f};
     for (std::uint32_t c = s.start[n]; c < s.start[n + 1]; ++c) {
       const Candidate& cand = s.candidates[c];
+      if (cand.cell == kMiss) continue;
       const GridLocator& loc = *locators_[cand.grid];
       const StructuredBlock& hb = loc.block();
       const auto& hs = state_[cand.grid]->status;
@@ -387,13 +431,31 @@ DomainConnectivity ConnectivityEngine::collect(const std::vector<RigidTransform>
       }
       ++c.receptors;
       const Candidate& cand = s.candidates[std::size_t(s.chosen[n])];
-      const GridLocator& loc = *locators_[cand.grid];
-      const IJK cell = cell_ijk(loc, cand.cell);
-      const Eigen::Vector3d xh = (t[cand.grid].inverse() * t[g]).apply(b.point(n));
-      const Inversion inv = invert_trilinear(loc.corners(cell), xh);
-      const double own = locators_[g]->point_measure(ijk.i, ijk.j, ijk.k);
-      d.receptors.push_back({int(g), ijk, int(cand.grid), cell, trilinear_weights(inv.xi, b.is_planar()), cand.measure / own});
+      Receptor r;
+      r.grid = int(g);
+      r.ijk = ijk;
+      r.donor_grid = cand.grid;
+      r.donor = cell_ijk(*locators_[cand.grid], cand.cell);
+      r.size_ratio = cand.measure;
+      r.weights = {cand.xi[0], cand.xi[1], cand.xi[2]};  // a start for the final iteration below
+      d.receptors.push_back(r);
     }
+  }
+  // The weights, in parallel: the receptor's parametric point in its donor cell.
+  std::vector<RigidTransform> inverse(t.size());
+  for (std::size_t g = 0; g < t.size(); ++g) inverse[g] = t[g].inverse();
+  const std::int64_t count = std::int64_t(d.receptors.size());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::int64_t q = 0; q < count; ++q) {
+    Receptor& r = d.receptors[std::size_t(q)];
+    const StructuredBlock& b = assembly_.grids[std::size_t(r.grid)].block;
+    const GridLocator& loc = *locators_[std::size_t(r.donor_grid)];
+    const Eigen::Vector3d x = b.point(r.ijk.i, r.ijk.j, r.ijk.k);
+    const Eigen::Vector3d xh = inverse[std::size_t(r.donor_grid)].apply(t[std::size_t(r.grid)].apply(x));
+    const Eigen::Vector3d start(r.weights[0], r.weights[1], r.weights[2]);
+    const Inversion inv = invert_trilinear(loc.corners(r.donor), xh, &start);
+    r.weights = trilinear_weights(inv.xi, b.is_planar());
+    r.size_ratio /= locators_[std::size_t(r.grid)]->point_measure(r.ijk.i, r.ijk.j, r.ijk.k);
   }
   return d;
 }
@@ -421,6 +483,7 @@ DomainConnectivity ConnectivityEngine::assemble(const std::vector<RigidTransform
   DomainConnectivity d = collect(t, step, iteration);
   stats_.weight_seconds = seconds_since(t1);
   stats_.total_seconds = seconds_since(t0);
+  previous_transforms_ = t;
   return d;
 }
 

@@ -65,10 +65,15 @@ class ConnectivityEngine {
     std::size_t frame_grid;              // a grid whose transform moves the surface
     std::vector<bool> bounds;            // bounds[g]: grid g is one of the body's own grids
   };
+  // A donor cell of another grid, or (cell == kMiss) the record that the point lies in no cell of
+  // that grid, with `measure` a lower bound of its distance to the grid's points.
+  static constexpr std::uint32_t kMiss = 0xffffffffu;
   struct Candidate {
     std::uint32_t cell;  // donor cell, numbered i-fastest over the donor grid's cells
     std::int16_t grid;
     float measure;
+    std::array<float, 3> xi;  // where in the cell: the start of the next Newton iteration
+    Eigen::Vector3d xi_vector() const { return {xi[0], xi[1], xi[2]}; }
   };
   struct GridState;
 
@@ -84,6 +89,7 @@ class ConnectivityEngine {
   std::vector<std::unique_ptr<GridLocator>> locators_;
   std::vector<Body> bodies_;
   std::vector<std::unique_ptr<GridState>> state_;
+  std::vector<RigidTransform> previous_transforms_;
   AssemblyStats stats_;
 };
 

@@ -46,7 +46,12 @@ GridLocator::GridLocator(const StructuredBlock& block, bool periodic_j)
   min_measure_ = std::numeric_limits<double>::infinity();
   for (int k = 0; k < cells_[2]; ++k)
     for (int j = 0; j < cells_[1]; ++j)
-      for (int i = 0; i < cells_[0]; ++i) min_measure_ = std::min(min_measure_, cell_measure({i, j, k}));
+      for (int i = 0; i < cells_[0]; ++i) {
+        const CellCorners c = corners({i, j, k});
+        min_measure_ = std::min(min_measure_, connectivity::cell_measure(c));
+        // A point of the cell is a convex combination of its corners, so within max |X_q - X_0| of corner 0.
+        for (int q = 1; q < (planar_ ? 4 : 8); ++q) max_diameter_ = std::max(max_diameter_, (c.x[q] - c.x[0]).norm());
+      }
 }
 
 GridLocator::~GridLocator() = default;
@@ -102,9 +107,9 @@ bool GridLocator::move(IJK& c, const Eigen::Vector3d& xi) const {
   return !(c == before);
 }
 
-std::optional<CellHit> GridLocator::walk(const Eigen::Vector3d& p, IJK c, int max_steps) const {
+std::optional<CellHit> GridLocator::walk(const Eigen::Vector3d& p, IJK c, int max_steps, const Eigen::Vector3d* xi0) const {
   for (int step = 0; step < max_steps; ++step) {
-    Inversion inv = newton_trilinear(corners(c), p);
+    Inversion inv = newton_trilinear(corners(c), p, step == 0 ? xi0 : nullptr);
     // Far from the cell the clamped iteration need not converge, but it points the way; near the
     // cell a failed plain iteration (a distorted cell) gets the damped one.
     if (!inv.converged && inside_unit_cell(inv.xi, planar_, 0.1)) inv = invert_trilinear(corners(c), p);
@@ -114,20 +119,31 @@ std::optional<CellHit> GridLocator::walk(const Eigen::Vector3d& p, IJK c, int ma
   return std::nullopt;
 }
 
-IJK GridLocator::nearest_point(const Eigen::Vector3d& p) const {
+void GridLocator::build_tree() const {
   std::call_once(tree_once_, [this] { tree_ = std::make_unique<Tree>(block_); });
+}
+
+IJK GridLocator::nearest_point(const Eigen::Vector3d& p, double& distance) const {
+  build_tree();
   std::uint32_t n = 0;
   double d2 = 0;
   const double q[3] = {p[0], p[1], planar_ ? block_.z()[0] : p[2]};
   tree_->index.knnSearch(q, 1, &n, &d2);
+  distance = std::sqrt(d2);
   return block_.ijk(n);
 }
 
-std::optional<CellHit> GridLocator::locate(const Eigen::Vector3d& p, const IJK* hint) const {
+std::optional<CellHit> GridLocator::locate(const Eigen::Vector3d& p, const IJK* hint, const Eigen::Vector3d* hint_xi,
+                                           double* nearest_distance) const {
+  if (nearest_distance) *nearest_distance = -1;
   if (!in_box(p)) return std::nullopt;
   if (hint != nullptr)
-    if (auto hit = walk(p, *hint, kHintSteps)) return hit;
-  const IJK n = nearest_point(p);
+    if (auto hit = walk(p, *hint, kHintSteps, hint_xi)) return hit;
+  double distance = 0;
+  const IJK n = nearest_point(p, distance);
+  if (nearest_distance) *nearest_distance = distance;
+  // In a cell, p is within max_diameter_ of the cell's corner 0, so of some grid point.
+  if (distance > max_diameter_) return std::nullopt;
   // The nearest point is a corner of up to eight cells; start from the one it is the lower corner
   // of, then from the one it is the upper corner of.
   auto clamp_cell = [&](int i, int j, int k) {

@@ -29,8 +29,15 @@ class GridLocator {
   GridLocator(const GridLocator&) = delete;
   GridLocator& operator=(const GridLocator&) = delete;
 
-  // `p` in the block's stored coordinates; `hint`, when given, a cell to start from.
-  std::optional<CellHit> locate(const Eigen::Vector3d& p, const IJK* hint = nullptr) const;
+  // `p` in the block's stored coordinates; `hint`, when given, a cell to start from, and `hint_xi`
+  // where in that cell to start Newton's iteration.
+  // A point farther from every grid point than the largest cell size (max over cells of the
+  // distance from corner 0 to another corner) lies in no cell: such a
+  // query stops after the k-d tree; `nearest_distance`, when given, receives that distance (or -1
+  // when the tree was not asked), a lower bound a re-assembly can reuse (it is 1-Lipschitz in p).
+  std::optional<CellHit> locate(const Eigen::Vector3d& p, const IJK* hint = nullptr, const Eigen::Vector3d* hint_xi = nullptr,
+                                double* nearest_distance = nullptr) const;
+  double max_cell_diameter() const { return max_diameter_; }
 
   CellCorners corners(const IJK& cell) const;
   double cell_measure(const IJK& cell) const { return connectivity::cell_measure(corners(cell)); }
@@ -38,13 +45,14 @@ class GridLocator {
   double point_measure(int i, int j, int k) const;
   double min_cell_measure() const { return min_measure_; }
   bool in_box(const Eigen::Vector3d& p) const;
+  void build_tree() const;  // done on first need; call ahead to build the trees of many grids in parallel
   int cells(int axis) const { return cells_[axis]; }
   const StructuredBlock& block() const { return block_; }
 
  private:
   struct Tree;
-  std::optional<CellHit> walk(const Eigen::Vector3d& p, IJK start, int max_steps) const;
-  IJK nearest_point(const Eigen::Vector3d& p) const;
+  std::optional<CellHit> walk(const Eigen::Vector3d& p, IJK start, int max_steps, const Eigen::Vector3d* xi0 = nullptr) const;
+  IJK nearest_point(const Eigen::Vector3d& p, double& distance) const;
   bool move(IJK& c, const Eigen::Vector3d& xi) const;
 
   const StructuredBlock& block_;
@@ -53,6 +61,7 @@ class GridLocator {
   std::array<int, 3> cells_;
   Eigen::Vector3d box_lo_, box_hi_;
   double min_measure_ = 0;
+  double max_diameter_ = 0;
   mutable std::once_flag tree_once_;
   mutable std::unique_ptr<Tree> tree_;
 };

@@ -27,14 +27,16 @@ struct Inversion {
   bool converged = false;
 };
 
-// Newton's method on x(xi) = p from the cell centre, at most 30 iterations, converged when the
-// parametric step is below 1e-13 (a tolerance relative to the cell size); when the plain iteration
+// Newton's method on x(xi) = p from the cell centre (or from `start`, e.g. the last assembly's xi), at most 30 iterations, converged once a
+// parametric step is below 1e-8 (relative to the cell size; the quadratic convergence puts the
+// next step below 1e-16, which the tests check through exact linear interpolation); when the plain iteration
 // fails (a strongly distorted cell) a damped Newton iteration with backtracking on |x(xi) - p| is
 // tried. Iterates are kept within [-1.5, 2.5] so that the result of a point outside the cell still
 // says in which direction to walk.
-Inversion invert_trilinear(const CellCorners& cell, const Eigen::Vector3d& p);
-// The plain Newton iteration alone (what a cell walk uses to find its direction).
-Inversion newton_trilinear(const CellCorners& cell, const Eigen::Vector3d& p);
+Inversion invert_trilinear(const CellCorners& cell, const Eigen::Vector3d& p, const Eigen::Vector3d* start = nullptr);
+// The plain Newton iteration alone, stopped after two iterations when the iterate lies well outside
+// the cell: what a cell walk uses to find its direction.
+Inversion newton_trilinear(const CellCorners& cell, const Eigen::Vector3d& p, const Eigen::Vector3d* start = nullptr);
 
 // Whether xi lies in the unit cell, up to `tolerance` (parametric units).
 bool inside_unit_cell(const Eigen::Vector3d& xi, bool planar, double tolerance = 1e-10);

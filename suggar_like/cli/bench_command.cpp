@@ -4,6 +4,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 
@@ -18,21 +19,25 @@ namespace {
 
 struct Timing {
   double first = 0, again = 0;
+  AssemblyStats first_stats, again_stats;
   std::size_t receptors = 0, orphans = 0;
 };
 
 Timing time_engine(Assembly& a, int threads, double shift) {
   omp_set_num_threads(threads);
   a.objects.set_local("sphere", RigidTransform::identity());
-  ConnectivityEngine engine(a);
   Timing t;
+  const auto t0 = std::chrono::steady_clock::now();
+  ConnectivityEngine engine(a);  // the search trees and body surfaces count as part of a first assembly
   engine.assemble(grid_transforms(a));
-  t.first = engine.last_stats().total_seconds;
+  t.first = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.first_stats = engine.last_stats();
   const double deg = 0.1 * 3.14159265358979323846 / 180;
   a.objects.set_local("sphere", body_placement(Eigen::Vector3d(shift, 0.6 * shift, 0.3 * shift), {0.3 * deg, 0.5 * deg, deg},
                                                Eigen::Vector3d::Zero()));
   engine.assemble(grid_transforms(a), 1);
   t.again = engine.last_stats().total_seconds;
+  t.again_stats = engine.last_stats();
   t.receptors = engine.last_stats().receptors();
   t.orphans = engine.last_stats().orphans();
   return t;
@@ -73,6 +78,9 @@ void add_bench_command(CLI::App& app, int& status) {
       const double M = double(n) / 1e6;
       std::printf("%10zu %9.3f %9.3f %9.3f %9.3f %9.3f %10.2f %9.3f %10zu %8zu %8.0f\n", n, one.first, one.first / M, one.again,
                   one.again / M, two.first, one.first / two.first, two.again, one.receptors, one.orphans, bytes_per_point);
+      for (const auto& [what, st] : {std::pair{"first", one.first_stats}, std::pair{"again", one.again_stats}})
+        std::fprintf(stderr, "  %s (1 thread): holes %.3f s, search %.3f s (%zu searches), decisions %.3f s (%zu passes), weights %.3f s\n",
+                     what, st.hole_cutting_seconds, st.search_seconds, st.searches, st.decision_seconds, st.passes, st.weight_seconds);
       status = one.orphans == 0 ? 0 : 2;
     } catch (const InputError& e) {
       std::cerr << "suggar_like bench: " << e.what() << "\n";
