@@ -43,15 +43,20 @@ GridLocator::GridLocator(const StructuredBlock& block, bool periodic_j)
   const double pad = 1e-9 * std::max(1.0, (box[1] - box[0]).norm());
   box_lo_ = box[0] - Eigen::Vector3d::Constant(pad);
   box_hi_ = box[1] + Eigen::Vector3d::Constant(pad);
-  min_measure_ = std::numeric_limits<double>::infinity();
+  // The finest cell and the largest cell size, in parallel over k.
+  double finest = std::numeric_limits<double>::infinity(), largest = 0;
+  const int corners_per_cell = planar_ ? 4 : 8;
+#pragma omp parallel for schedule(static) reduction(min : finest) reduction(max : largest)
   for (int k = 0; k < cells_[2]; ++k)
     for (int j = 0; j < cells_[1]; ++j)
       for (int i = 0; i < cells_[0]; ++i) {
         const CellCorners c = corners({i, j, k});
-        min_measure_ = std::min(min_measure_, connectivity::cell_measure(c));
+        finest = std::min(finest, connectivity::cell_measure(c));
         // A point of the cell is a convex combination of its corners, so within max |X_q - X_0| of corner 0.
-        for (int q = 1; q < (planar_ ? 4 : 8); ++q) max_diameter_ = std::max(max_diameter_, (c.x[q] - c.x[0]).norm());
+        for (int q = 1; q < corners_per_cell; ++q) largest = std::max(largest, (c.x[q] - c.x[0]).norm());
       }
+  min_measure_ = finest;
+  max_diameter_ = largest;
 }
 
 GridLocator::~GridLocator() = default;
