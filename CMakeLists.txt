@@ -28,6 +28,7 @@ include(cmake/Dependencies.cmake)
 
 add_subdirectory(shared)
 add_subdirectory(solver)
+add_subdirectory(protocol)
 add_subdirectory(suggar_like)
 
 if(TOWTANK_BUILD_TESTS)

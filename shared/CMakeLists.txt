@@ -16,6 +16,7 @@ add_library(towtank_shared STATIC
   logging.cpp
   timers.cpp
   hdf5_checkpoint.cpp
+  domain_connectivity.cpp
   grid_generators/stretching.cpp
   grid_generators/grid_generators.cpp
   grid_generators/box.cpp

@@ -43,3 +43,8 @@ target_sources(towtank_solver PRIVATE
   cli/run_command.cpp
 )
 target_link_libraries(towtank_solver PUBLIC towtank::hypre MPI::MPI_CXX)
+
+# Connectivity: the backends (daemon over the protocol, in-process engine, replay) and the
+# motion driver that plays prescribed motions through them.
+target_sources(towtank_solver PRIVATE overset/connectivity_backend.cpp cli/drive_command.cpp)
+target_link_libraries(towtank_solver PUBLIC towtank_connectivity towtank_protocol)

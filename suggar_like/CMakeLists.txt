@@ -7,14 +7,15 @@ add_library(towtank_connectivity STATIC
   assembly.cpp
   assembly_file.cpp
   connectivity_engine.cpp
-  domain_connectivity.cpp
   free_surface_conformation.cpp
   assembly_report.cpp
   dci_vtk.cpp
   sphere_in_box.cpp
+  assembly_digest.cpp
+  daemon.cpp
 )
 target_include_directories(towtank_connectivity PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(towtank_connectivity PUBLIC towtank_shared OpenMP::OpenMP_CXX PRIVATE hdf5::hdf5 MPI::MPI_C towtank_warnings)
+target_link_libraries(towtank_connectivity PUBLIC towtank_shared towtank_protocol OpenMP::OpenMP_CXX PRIVATE hdf5::hdf5 MPI::MPI_C towtank_warnings)
 
-add_executable(suggar_like cli/main.cpp cli/assemble_command.cpp cli/inspect_command.cpp cli/bench_command.cpp)
+add_executable(suggar_like cli/main.cpp cli/assemble_command.cpp cli/inspect_command.cpp cli/bench_command.cpp cli/serve_command.cpp)
 target_link_libraries(suggar_like PRIVATE towtank_connectivity CLI11::CLI11 towtank_warnings)

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "suggar_like/domain_connectivity.hpp"
+#include "shared/domain_connectivity.hpp"
 
 namespace towtank::connectivity {
 

@@ -30,7 +30,7 @@
 
 #include "suggar_like/assembly.hpp"
 #include "suggar_like/body_surface.hpp"
-#include "suggar_like/domain_connectivity.hpp"
+#include "shared/domain_connectivity.hpp"
 #include "suggar_like/grid_locator.hpp"
 
 namespace towtank::connectivity {

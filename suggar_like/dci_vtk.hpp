@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "suggar_like/assembly.hpp"
-#include "suggar_like/domain_connectivity.hpp"
+#include "shared/domain_connectivity.hpp"
 
 namespace towtank::connectivity {
 

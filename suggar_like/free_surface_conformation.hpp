@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "suggar_like/connectivity_engine.hpp"
-#include "suggar_like/domain_connectivity.hpp"
+#include "shared/domain_connectivity.hpp"
 
 namespace towtank::connectivity {
 

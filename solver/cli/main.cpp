@@ -5,6 +5,7 @@
 //   towtank motions CASE.yaml           integrate the case's bodies (no flow yet)
 //   towtank waves CASE.yaml             record the case's incident waves at probes
 //   towtank run CASE.yaml               the flow solver (2D, one block, for now)
+//   towtank drive ASSEMBLY.yaml         a prescribed motion through the connectivity daemon
 //   towtank --print-schema              the documented case-file schema
 // Exit status: 0 success, 1 the work found a problem (bad cells), 2 bad input or usage.
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@
 #include "shared/error.hpp"
 #include "shared/logging.hpp"
 #include "solver/case_schema.hpp"
+#include "solver/cli/drive_command.hpp"
 #include "solver/cli/grid_commands.hpp"
 #include "solver/cli/motion_commands.hpp"
 #include "solver/cli/run_command.hpp"
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
   add_case_commands(app, run);
   add_motion_commands(app, run);
   add_run_command(app, run);
+  add_drive_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

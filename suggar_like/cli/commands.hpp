@@ -7,5 +7,6 @@ namespace towtank::connectivity::cli {
 void add_assemble_command(CLI::App& app, int& status);
 void add_inspect_command(CLI::App& app, int& status);
 void add_bench_command(CLI::App& app, int& status);
+void add_serve_command(CLI::App& app, int& status);
 
 }  // namespace towtank::connectivity::cli

@@ -1,7 +1,8 @@
 // suggar_like: the overset domain-connectivity process of towtank.
 //   suggar_like assemble ASSEMBLY.yaml --dci OUT.h5 [--vtk DIR] [--accept-orphans]
 //   suggar_like inspect OUT.h5 [--json]
-//   suggar_like bench [--points N] [--threads T]
+//   suggar_like bench [--points N]
+//   suggar_like serve ASSEMBLY.yaml --run-dir DIR     the daemon beside towtank (docs/protocol.md)
 //   suggar_like --print-schema            the documented assembly-file schema
 #include <CLI/CLI.hpp>
 
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   cli::add_assemble_command(app, status);
   cli::add_inspect_command(app, status);
   cli::add_bench_command(app, status);
+  cli::add_serve_command(app, status);
   try {
     app.parse(argc, argv);
     if (print_schema) {

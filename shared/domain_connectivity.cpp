@@ -1,4 +1,4 @@
-#include "suggar_like/domain_connectivity.hpp"
+#include "shared/domain_connectivity.hpp"
 
 #include <hdf5.h>
 #include <unistd.h>

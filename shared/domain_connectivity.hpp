@@ -1,7 +1,7 @@
 #pragma once
 // The domain connectivity information (DCI) of one assembly: per grid point field / hole /
 // receptor, and per receptor its donor cell and weights. Written to and read from HDF5 in the
-// layout of docs/dci-format.md.
+// layout of docs/dci-format.md. Both processes use it: suggar_like writes it, towtank reads it.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -11,9 +11,11 @@
 
 #include "shared/rigid_transform.hpp"
 #include "shared/structured_block.hpp"
-#include "suggar_like/trilinear_cell.hpp"
 
 namespace towtank::connectivity {
+
+// Trilinear weights in the corner order of ARCHITECTURE.md (suggar_like/trilinear_cell.hpp).
+using CellWeights = std::array<double, 8>;
 
 enum : int { kHole = 0, kField = 1, kReceptor = -1 };
 
