@@ -19,6 +19,7 @@ add_executable(unit_tests
   test_flow_2d.cpp
   test_connectivity_geometry.cpp
   test_connectivity_assembly.cpp
+  test_protocol.cpp
 )
 target_link_libraries(unit_tests PRIVATE towtank_solver towtank_connectivity Catch2::Catch2 towtank_warnings)
 target_compile_definitions(unit_tests PRIVATE TOWTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -33,3 +34,4 @@ add_test(NAME vtk.paraview_reads_output
 add_test(NAME cli.motions_and_waves COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/motion_commands.sh $<TARGET_FILE:towtank> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.run_flow COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_flow.sh $<TARGET_FILE:towtank>)
 add_test(NAME cli.suggar_like COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/suggar_like.sh $<TARGET_FILE:suggar_like> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.protocol COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/protocol.sh $<TARGET_FILE:towtank> $<TARGET_FILE:suggar_like> ${PROJECT_SOURCE_DIR})

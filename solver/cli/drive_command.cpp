@@ -75,7 +75,13 @@ int drive(DriveOptions o) {
   const bool planar = a.grids.front().block.is_planar();
   std::map<std::string, RigidTransform> placed;
   for (const auto& name : a.objects.names()) placed[name] = a.objects.local(name);
-  std::unique_ptr<overset::ConnectivityBackend> backend = overset::make_backend(o.backend, a);
+  std::unique_ptr<overset::ConnectivityBackend> backend;
+  try {
+    backend = overset::make_backend(o.backend, a);
+  } catch (const overset::ConnectivityLost& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
   std::ofstream sums;
   if (!o.checksums.empty()) {
     sums.open(o.checksums);
