@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 
 #include "protocol/dci_blob.hpp"
 #include "protocol/frame.hpp"
@@ -68,6 +69,8 @@ class FileCarrier : public Carrier {
   fs::path dir_;
 };
 
+// Segments stay mapped between messages on both sides (and grow when a DCI outgrows them), so
+// that a transfer is a copy into memory already resident, without page faults.
 class ShmCarrier : public Carrier {
  public:
   explicit ShmCarrier(const std::string& run_dir) {
@@ -81,35 +84,49 @@ class ShmCarrier : public Carrier {
     return put(prefix_ + "_dci_" + std::to_string(seq % 2), dci_to_blob(d));
   }
   connectivity::DomainConnectivity get_dci(const std::string& location) override {
-    const auto [region, size] = map(location);
-    return dci_from_blob(static_cast<const std::uint8_t*>(region.get_address()), size);
+    const auto [data, size] = map(location);
+    return dci_from_blob(data, size);
   }
   std::string put_level_set(const std::vector<std::vector<double>>& phi, std::uint64_t seq) override {
     return put(prefix_ + "_phi_" + std::to_string(seq % 2), level_set_to_blob(phi));
   }
   std::vector<std::vector<double>> get_level_set(const std::string& location) override {
-    const auto [region, size] = map(location);
-    return level_set_from_blob(static_cast<const std::uint8_t*>(region.get_address()), size);
+    const auto [data, size] = map(location);
+    return level_set_from_blob(data, size);
   }
   void cleanup() override {
+    written_.clear();
+    read_.clear();
     for (const char* what : {"_dci_", "_phi_"})
       for (int b = 0; b < 2; ++b) bip::shared_memory_object::remove((prefix_ + what + std::to_string(b)).c_str());
   }
 
  private:
-  static std::string put(const std::string& name, const std::vector<std::uint8_t>& blob) {
+  struct Segment {
+    bip::mapped_region region;
+    std::size_t capacity = 0;
+  };
+
+  std::string put(const std::string& name, const std::vector<std::uint8_t>& blob) {
     try {
-      bip::shared_memory_object shm(bip::open_or_create, name.c_str(), bip::read_write);
-      shm.truncate(bip::offset_t(blob.size()));
-      bip::mapped_region region(shm, bip::read_write, 0, blob.size());
-      std::memcpy(region.get_address(), blob.data(), blob.size());
+      Segment& s = written_[name];
+      if (s.capacity < blob.size()) {
+        const std::size_t capacity = blob.size() + blob.size() / 4 + 4096;
+        bip::shared_memory_object shm(bip::open_or_create, name.c_str(), bip::read_write);
+        shm.truncate(bip::offset_t(capacity));
+        s.region = bip::mapped_region(shm, bip::read_write, 0, capacity);
+        s.capacity = capacity;
+      }
+      std::memcpy(s.region.get_address(), blob.data(), blob.size());
     } catch (const bip::interprocess_exception& e) {
+      written_.erase(name);
       throw ProtocolError("shared memory '" + name + "' (" + std::to_string(blob.size()) + " bytes): " + e.what() +
                           " (is /dev/shm full?)");
     }
     return "shm:" + name + ":" + std::to_string(blob.size());
   }
-  static std::pair<bip::mapped_region, std::size_t> map(const std::string& location) {
+
+  std::pair<const std::uint8_t*, std::size_t> map(const std::string& location) {
     const std::string rest = strip(location, "shm:");
     const std::size_t colon = rest.rfind(':');
     if (colon == std::string::npos) throw ProtocolError("bad shared-memory location '" + location + "'");
@@ -120,17 +137,27 @@ class ShmCarrier : public Carrier {
     } catch (...) {
       throw ProtocolError("bad shared-memory location '" + location + "'");
     }
-    try {
-      bip::shared_memory_object shm(bip::open_only, name.c_str(), bip::read_only);
-      bip::offset_t actual = 0;
-      if (!shm.get_size(actual) || std::size_t(actual) < size)
-        throw ProtocolError("shared memory '" + name + "' is smaller than the READY message says");
-      return {bip::mapped_region(shm, bip::read_only, 0, size), size};
-    } catch (const bip::interprocess_exception& e) {
-      throw ProtocolError("shared memory '" + name + "': " + e.what());
+    Segment& s = read_[name];
+    if (s.capacity < size) {
+      try {
+        bip::shared_memory_object shm(bip::open_only, name.c_str(), bip::read_only);
+        bip::offset_t actual = 0;
+        if (!shm.get_size(actual) || std::size_t(actual) < size) {
+          read_.erase(name);
+          throw ProtocolError("shared memory '" + name + "' is smaller than the READY message says");
+        }
+        s.region = bip::mapped_region(shm, bip::read_only, 0, std::size_t(actual));
+        s.capacity = std::size_t(actual);
+      } catch (const bip::interprocess_exception& e) {
+        read_.erase(name);
+        throw ProtocolError("shared memory '" + name + "': " + e.what());
+      }
     }
+    return {static_cast<const std::uint8_t*>(s.region.get_address()), size};
   }
+
   std::string prefix_;
+  std::map<std::string, Segment> written_, read_;
 };
 
 }  // namespace

@@ -35,6 +35,10 @@ std::vector<T> get_array(ByteReader& r, const char* field) {
 
 std::vector<std::uint8_t> dci_to_blob(const DomainConnectivity& d) {
   ByteWriter w;
+  std::size_t size = 64 + d.receptors.size() * sizeof(connectivity::Receptor) + d.orphans.size() * 40;
+  for (const auto& g : d.iblank) size += 160 + g.size();
+  if (d.pressure) size += d.receptors.size() * (sizeof(connectivity::CellWeights) + 9) + 32;
+  w.reserve(size);
   w.u32(kBlobMagic);
   w.i64(d.step);
   w.i64(d.iteration);
@@ -42,7 +46,9 @@ std::vector<std::uint8_t> dci_to_blob(const DomainConnectivity& d) {
   for (std::size_t g = 0; g < d.iblank.size(); ++g) {
     w.text(d.grid_names[g]);
     for (int a = 0; a < 3; ++a) w.u32(std::uint32_t(d.dims[g][a]));
-    put_array(w, d.iblank[g]);
+    // iblank values are -1, 0, 1: one byte each on the wire.
+    std::vector<std::int8_t> ib(d.iblank[g].begin(), d.iblank[g].end());
+    put_array(w, ib);
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) w.f64(d.transforms[g].rotation(r, c));
       w.f64(d.transforms[g].translation[r]);
@@ -78,7 +84,8 @@ DomainConnectivity dci_from_blob(const std::uint8_t* data, std::size_t size) {
     std::array<int, 3> n{};
     for (int a = 0; a < 3; ++a) n[a] = int(r.u32("dims"));
     d.dims.push_back(n);
-    d.iblank.push_back(get_array<int>(r, "iblank"));
+    const std::vector<std::int8_t> ib = get_array<std::int8_t>(r, "iblank");
+    d.iblank.emplace_back(ib.begin(), ib.end());
     if (d.iblank.back().size() != std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]))
       throw ProtocolError("DCI blob: grid " + std::to_string(g) + "'s iblank does not match its dimensions");
     RigidTransform t;

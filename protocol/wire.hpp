@@ -16,6 +16,7 @@ class ProtocolError : public std::runtime_error {
 
 class ByteWriter {
  public:
+  void reserve(std::size_t n) { bytes_.reserve(n); }
   void u8(std::uint8_t v) { bytes_.push_back(v); }
   void u16(std::uint16_t v) { put(v, 2); }
   void u32(std::uint32_t v) { put(v, 4); }

@@ -47,8 +47,7 @@ pr::Ready answer(ConnectivityEngine& engine, Assembly& a, pr::Carrier& carrier, 
   return r;
 }
 
-int loop(pr::FifoChannel& ch, Assembly& a, pr::Carrier& carrier, const ServeOptions& o) {
-  ConnectivityEngine engine(a);
+int loop(pr::FifoChannel& ch, ConnectivityEngine& engine, Assembly& a, pr::Carrier& carrier, const ServeOptions& o) {
   while (true) {
     const pr::Frame f = ch.receive(o.idle_timeout);
     if (f.type == pr::MessageType::Shutdown) {
@@ -104,9 +103,11 @@ int serve(const ServeOptions& o) {
         throw pr::PeerGone(why);  // told already: leave without a second ERROR
       }
       carrier = pr::make_carrier(h.carrier, o.run_dir);
+      // The search trees and body surfaces are built before the answer: HELLO means ready to serve.
+      ConnectivityEngine engine(a);
       ch.send(pr::MessageType::Hello, pr::encode(pr::Hello{pr::kProtocolVersion, "daemon", digest, h.carrier}));
       spdlog::info("HELLO from the solver: carrier {}", h.carrier);
-      status = loop(ch, a, *carrier, o);
+      status = loop(ch, engine, a, *carrier, o);
     } catch (const pr::PeerGone&) {
       throw;
     } catch (const pr::ProtocolError& e) {

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <thread>
@@ -111,9 +112,12 @@ int drive(DriveOptions o) {
     status = 1;
   }
   if (status == 0) backend->shutdown();
-  spdlog::info("drive: {} connectivity requests through the {} backend, {:.3f} s waiting for connectivity ({:.2f} ms each)",
-               backend->requests(), o.backend.kind, backend->wait_seconds(),
-               backend->requests() ? 1e3 * backend->wait_seconds() / double(backend->requests()) : 0.0);
+  const double n = std::max<double>(1, double(backend->requests()));
+  const double overhead = backend->wait_seconds() - backend->assembly_seconds();
+  spdlog::info("drive: {} connectivity requests through the {} backend, {:.3f} s waiting for connectivity ({:.3f} ms each), "
+               "of which signalling and transfer {:.3f} ms each ({:.2f} % of the assembly time)",
+               backend->requests(), o.backend.kind, backend->wait_seconds(), 1e3 * backend->wait_seconds() / n, 1e3 * overhead / n,
+               backend->assembly_seconds() > 0 ? 100 * overhead / backend->assembly_seconds() : 0.0);
   return status;
 }
 

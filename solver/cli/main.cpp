@@ -9,6 +9,7 @@
 //   towtank --print-schema              the documented case-file schema
 // Exit status: 0 success, 1 the work found a problem (bad cells), 2 bad input or usage.
 #include <CLI/CLI.hpp>
+#include <malloc.h>
 #include <spdlog/spdlog.h>
 
 #include <functional>
@@ -26,6 +27,11 @@
 #include "solver/cli/prepare_command.hpp"
 
 int main(int argc, char** argv) {
+  // Large arrays (grids, DCI, search state) are allocated again at every assembly; keep freed
+  // memory in the heap instead of returning it to the kernel, so that re-allocations do not pay
+  // for fresh pages (page faults cost much on virtual machines).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   using namespace towtank;
   CLI::App app{"towtank — a numerical towing tank: RANS/DES on overset grids for ships that move"};
   app.set_version_flag("--version", std::string("towtank ") + TOWTANK_VERSION);

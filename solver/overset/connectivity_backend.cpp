@@ -78,6 +78,7 @@ class DaemonBackend : public ConnectivityBackend {
       const pr::Ready ready = pr::decode_ready(f);
       if (ready.answered != seq)
         throw ConnectivityLost(at(r) + ": READY answers request " + std::to_string(ready.answered) + ", not " + std::to_string(seq));
+      assembly_seconds_ += ready.seconds;
       return carrier_->get_dci(ready.dci);
     } catch (const pr::PeerGone& e) {
       throw ConnectivityLost("connectivity daemon exited at " + at(r) + " (" + e.what() + "); its log is beside " +
@@ -88,6 +89,10 @@ class DaemonBackend : public ConnectivityBackend {
   }
 
  private:
+  double assembly_seconds() const override { return assembly_seconds_; }
+
+ private:
+  double assembly_seconds_ = 0;
   BackendOptions options_;
   pr::RunDirectory dir_;
   std::unique_ptr<pr::Carrier> carrier_;

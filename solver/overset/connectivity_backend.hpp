@@ -36,6 +36,9 @@ class ConnectivityBackend {
   connectivity::DomainConnectivity update(const ConnectivityRequest& request);
   virtual void shutdown() {}
   double wait_seconds() const { return wait_seconds_; }  // total time spent in update()
+  // Of that, the time the connectivity itself took (the daemon's own figure in READY; all of it
+  // for the in-process engine): the rest is signalling and transfer.
+  virtual double assembly_seconds() const { return wait_seconds_; }
   std::size_t requests() const { return requests_; }
 
  protected:

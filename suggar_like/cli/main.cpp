@@ -5,6 +5,7 @@
 //   suggar_like serve ASSEMBLY.yaml --run-dir DIR     the daemon beside towtank (docs/protocol.md)
 //   suggar_like --print-schema            the documented assembly-file schema
 #include <CLI/CLI.hpp>
+#include <malloc.h>
 
 #include <iostream>
 
@@ -13,6 +14,11 @@
 #include "suggar_like/cli/commands.hpp"
 
 int main(int argc, char** argv) {
+  // Large arrays (grids, DCI, search state) are allocated again at every assembly; keep freed
+  // memory in the heap instead of returning it to the kernel, so that re-allocations do not pay
+  // for fresh pages (page faults cost much on virtual machines).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   using namespace towtank::connectivity;
   CLI::App app("suggar_like: overset domain connectivity (hole cutting, donor search, fringes) for towtank");
   bool print_schema = false;
