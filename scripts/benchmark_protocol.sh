@@ -10,7 +10,7 @@ BUILD_DIR=${BUILD_DIR:-build}
 [ -x "$BUILD_DIR/solver/towtank" ] || bash scripts/setup.sh
 run_dir=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$run_dir"' EXIT
-for case_steps in "overset_cylinder_2d 200" "overset_sphere_1m 10"; do
+for case_steps in "overset_cylinder_2d 200" "overset_sphere_1m 30"; do
   set -- $case_steps
   for carrier in file shm; do
     "$BUILD_DIR/suggar_like/suggar_like" serve "cases/$1/assembly.yaml" --run-dir "$run_dir/$1_$carrier" >"$run_dir/$1_$carrier.log" 2>&1 &

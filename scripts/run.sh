@@ -1,17 +1,45 @@
 #!/usr/bin/env bash
 # The main job. Sets up (installs what is missing, builds), then runs a case:
 #   scripts/run.sh                          the default case (cases/sphere_grids)
-#   scripts/run.sh cases/<name>             another case folder (its case.yaml)
+#   scripts/run.sh cases/<name>             another case folder: its case.yaml, or its assembly.yaml
 #   scripts/run.sh path/to/case.yaml
-# For now a run builds the case's grids, checks every cell, and writes them as Plot3D and as
+# A case.yaml run builds the case's grids, checks every cell, and writes them as Plot3D and as
 # VTK for ParaView into the case's output folder, with a log and a table of where the time went.
+# An assembly folder (assembly.yaml, an overset grid assembly) is run as the two processes of the
+# design: the connectivity daemon `suggar_like serve` and `towtank drive`, which plays a
+# prescribed motion of the assembly's objects through it (until the flow solver runs overset
+# grids). Each has its log in the run directory (output/run/); Ctrl-C stops both; the exit
+# status is the solver's, non-zero if either failed. Extra arguments go to towtank drive, e.g.
+#   scripts/run.sh cases/overset_child_parent_2d --steps 100 --carrier shm
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
 case_arg=${1:-cases/sphere_grids}
+if [ -d "$case_arg" ] && [ ! -f "$case_arg/case.yaml" ] && [ -f "$case_arg/assembly.yaml" ]; then
+  scripts/setup.sh >/dev/null
+  assembly="$case_arg/assembly.yaml"
+  out="$case_arg/output"
+  run_dir="$out/run"
+  mkdir -p "$run_dir"
+  "$BUILD_DIR/suggar_like/suggar_like" serve "$assembly" --run-dir "$run_dir" --log "$run_dir/suggar_like.log" \
+    >"$run_dir/suggar_like.out" 2>&1 &
+  daemon=$!
+  "$BUILD_DIR/solver/towtank" drive "$assembly" --run-dir "$run_dir" --checksums "$out/dci_checksums.csv" "${@:2}" \
+    > >(tee "$run_dir/towtank.log") 2>&1 &
+  solver=$!
+  trap 'echo "run.sh: stopping both processes"; kill -INT $solver $daemon 2>/dev/null' INT TERM
+  solver_status=0
+  wait $solver || solver_status=$?
+  daemon_status=0
+  wait $daemon || daemon_status=$?
+  echo "run.sh: towtank exited $solver_status, suggar_like $daemon_status; logs in $run_dir, DCI checksums in $out/dci_checksums.csv"
+  [ "$solver_status" -ne 0 ] && exit "$solver_status"
+  [ "$daemon_status" -ne 0 ] && exit "$daemon_status"
+  exit 0
+fi
 if [ -d "$case_arg" ]; then case_file="$case_arg/case.yaml"; else case_file="$case_arg"; fi
 if [ ! -f "$case_file" ]; then
-  echo "run.sh: no case file '$case_file' (give a case folder holding case.yaml, or a .yaml file)" >&2
+  echo "run.sh: no case file '$case_file' (give a case folder holding case.yaml or assembly.yaml, or a .yaml file)" >&2
   exit 2
 fi
 scripts/setup.sh >/dev/null
