@@ -28,7 +28,25 @@ struct DriveOptions {
   int iterations = 1;
   double dt = 0.05, period = 2.0, amplitude = 0.05, yaw_deg = 2.0;
   std::string checksums, fault;
+  bool free_surface = false;
 };
+
+// A level set for free-surface conformation: an inclined plane through the moving objects'
+// region, phi = 0.05 + 0.1 x - z (z the vertical: y in a planar assembly), water where phi > 0.
+std::vector<std::vector<double>> level_set(const connectivity::Assembly& a, double t) {
+  const std::vector<RigidTransform> tr = connectivity::grid_transforms(a);
+  const int vertical = a.grids.front().block.is_planar() ? 1 : 2;
+  std::vector<std::vector<double>> phi(a.grids.size());
+  for (std::size_t g = 0; g < a.grids.size(); ++g) {
+    const StructuredBlock& b = a.grids[g].block;
+    phi[g].resize(b.point_count());
+    for (std::size_t n = 0; n < b.point_count(); ++n) {
+      const Eigen::Vector3d x = tr[g].apply(b.point(n));
+      phi[g][n] = 0.05 + 0.1 * x[0] + 0.02 * std::sin(t) - x[vertical];
+    }
+  }
+  return phi;
+}
 
 // The prescribed motion of object number n at time t, on top of its placement in the file.
 RigidTransform motion_at(const connectivity::Assembly& a, const std::string& object, std::size_t n, double t, const DriveOptions& o,
@@ -86,7 +104,7 @@ int drive(DriveOptions o) {
   std::ofstream sums;
   if (!o.checksums.empty()) {
     sums.open(o.checksums);
-    sums << "step,iteration,dci_crc32,receptors,holes,orphans\n";
+    sums << "step,iteration,dci_crc32,receptors,holes,orphans,conformed\n";
   }
   int status = 0;
   try {
@@ -99,12 +117,23 @@ int drive(DriveOptions o) {
         r.time = (step + 0.1 * it) * o.dt;
         std::size_t n = 0;
         for (const auto& name : a.objects.names()) r.objects.push_back({name, motion_at(a, name, n++, r.time, o, planar) * placed[name]});
+        std::vector<std::vector<double>> phi;
+        if (o.free_surface) {
+          for (const auto& p : r.objects) a.objects.set_local(p.object, p.local);
+          phi = level_set(a, r.time);
+          r.level_set = &phi;
+        }
         const connectivity::DomainConnectivity d = backend->update(r);
         const auto blob = pr::dci_to_blob(d);
         std::size_t holes = 0;
         for (const auto& g : d.iblank)
           for (int v : g) holes += v == connectivity::kHole;
-        if (sums) sums << step << "," << it << "," << pr::crc32(blob.data(), blob.size()) << "," << d.receptors.size() << "," << holes << "," << d.orphans.size() << "\n";
+        std::size_t conformed = 0;
+        if (d.pressure)
+          for (auto c : d.pressure->conformed) conformed += c;
+        if (sums)
+          sums << step << "," << it << "," << pr::crc32(blob.data(), blob.size()) << "," << d.receptors.size() << "," << holes << ","
+               << d.orphans.size() << "," << conformed << "\n";
         if (!d.orphans.empty()) spdlog::warn("step {}, iteration {}: {} orphans", step, it, d.orphans.size());
       }
   } catch (const overset::ConnectivityLost& e) {
@@ -140,6 +169,7 @@ void add_drive_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--amplitude", o->amplitude, "amplitude of the displacement")->capture_default_str();
   cmd->add_option("--yaw-deg", o->yaw_deg, "amplitude of the yaw")->capture_default_str();
   cmd->add_option("--checksums", o->checksums, "CSV: per request the CRC-32 of the DCI and its counts");
+  cmd->add_flag("--free-surface", o->free_surface, "send a level set (an inclined plane) with every request: free-surface conformation");
   cmd->add_option("--fault", o->fault, "send a bad first frame: garbage, truncated, wrong-version, wrong-digest, huge-length");
   cmd->callback([o, &run] {
     run = [o] {

@@ -31,6 +31,17 @@ for carrier in file shm; do
   check "daemon ($carrier): the same DCI as in-process, request by request" diff "$dir/inprocess.csv" "$dir/$carrier.csv"
   check "daemon ($carrier): FIFOs removed" test ! -e "$dir/run_$carrier/to_conn"
 done
+# The level set travels solver -> daemon the same way; the conformed DCI equals the in-process one.
+run "$towtank" drive "$asm" --connectivity inprocess --steps 10 --free-surface --checksums "$dir/fs_inprocess.csv"
+check "free surface in process: exit 0" rc 0
+check "free surface: receptors were conformed" test "$(awk -F, 'NR > 1 && $7 > 0' "$dir/fs_inprocess.csv" | wc -l)" = 10
+for carrier in file shm; do
+  serve "$dir/run_fs_$carrier"
+  run timeout 120 "$towtank" drive "$asm" --run-dir "$dir/run_fs_$carrier" --carrier $carrier --steps 10 --free-surface --checksums "$dir/fs_$carrier.csv"
+  check "free surface through the daemon ($carrier): exit 0" rc 0
+  check "free surface through the daemon ($carrier): the same conformed DCI" diff "$dir/fs_inprocess.csv" "$dir/fs_$carrier.csv"
+  daemon_status
+done
 check "shared memory removed" test -z "$(ls /dev/shm | grep "^towtank_" || true)"
 run "$towtank" drive "$asm" --connectivity replay --replay "$dir/recorded" --steps 50 --iterations 2 --checksums "$dir/replay.csv"
 check "replay: exit 0" rc 0
