@@ -38,6 +38,7 @@ struct ConnectivityEngine::GridState {
   std::vector<Candidate> candidates, previous;
   std::vector<std::int32_t> chosen;  // per point: index into candidates, -1 none
   std::vector<int> search_order;     // other grids, finest first
+  std::vector<float> measure;        // each point's own cell measure (it never changes: motions are rigid)
 };
 
 std::size_t AssemblyStats::receptors() const {
@@ -84,6 +85,13 @@ ConnectivityEngine::ConnectivityEngine(const Assembly& assembly) : assembly_(ass
       if (h != g && assembly_.grids[h].entry != assembly_.grids[g].entry) s->search_order.push_back(int(h));
     std::stable_sort(s->search_order.begin(), s->search_order.end(),
                      [&](int a, int b) { return locators_[a]->min_cell_measure() < locators_[b]->min_cell_measure(); });
+    const StructuredBlock& b = assembly_.grids[g].block;
+    s->measure.resize(b.point_count());
+    const int nk = b.nk();
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < nk; ++k)
+      for (int j = 0; j < b.nj(); ++j)
+        for (int i = 0; i < b.ni(); ++i) s->measure[b.index(i, j, k)] = float(locators_[g]->point_measure(i, j, k));
     state_.push_back(std::move(s));
   }
 }
@@ -182,7 +190,6 @@ void ConnectivityEngine::cut_holes(const std::vector<RigidTransform>& t) {
 
 void ConnectivityEngine::search_grid(std::size_t g, const std::vector<RigidTransform>& t) {
   const StructuredBlock& b = assembly_.grids[g].block;
-  const GridLocator& own = *locators_[g];
   GridState& s = *state_[g];
   const bool needs_cover = assembly_.grids[g].has_face(FaceKind::Overset);
   const double ratio = assembly_.finer_ratio;
@@ -222,7 +229,7 @@ void ConnectivityEngine::search_grid(std::size_t g, const std::vector<RigidTrans
         std::uint8_t& f = s.flags[n];
         if (f & kCut) continue;
         const Eigen::Vector3d x = b.point(n);
-        const double measure = own.point_measure(i, j, k);
+        const double measure = s.measure[n];
         const bool must = (f & (kMandatory | kNearHole)) != 0;
         bool covered = false;
         for (int h : s.search_order) {
