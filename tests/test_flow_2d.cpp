@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <limits>
 #include <sstream>
 
@@ -232,4 +234,33 @@ TEST_CASE("a diverging run stops with the step, the variable and the grid point"
   again.v()[mesh.node(5, 2)] = std::numeric_limits<double>::infinity();
   CHECK_THROWS_WITH(again.step(), Catch::Contains("step 2") && Catch::Contains("v = inf") && Catch::Contains("(i, j) = (5, 2)") &&
                                       Catch::Contains("Reduce the time step"));
+}
+
+TEST_CASE("a run restored from a checkpoint continues exactly as the uninterrupted run", "[flow2d][restart]") {
+  const DualMesh2d mesh(square(17));
+  const std::array<BoundaryCondition2d, 4> sides = {BoundaryCondition2d::wall(), BoundaryCondition2d::wall(), BoundaryCondition2d::wall(),
+                                                    BoundaryCondition2d::wall(Eigen::Vector2d(1, 0))};
+  FlowOptions2d o;
+  o.reynolds = 100;
+  o.time_step = 0.05;
+  IncompressibleFlow2d full(mesh, sides, o);
+  for (int n = 0; n < 10; ++n) full.step();
+  const auto file = std::filesystem::temp_directory_path() / ("flow_restart_" + std::to_string(::getpid()) + ".h5");
+  {
+    CheckpointWriter w(file);
+    full.save(w, "flow");
+    w.commit();
+  }
+  for (int n = 0; n < 10; ++n) full.step();
+  IncompressibleFlow2d restarted(mesh, sides, o);
+  restarted.restore(CheckpointReader(file), "flow", file.string());
+  std::filesystem::remove(file);
+  CHECK(restarted.steps_done() == 10);
+  for (int n = 0; n < 10; ++n) restarted.step();
+  double worst = 0;
+  for (std::size_t k = 0; k < mesh.nodes(); ++k)
+    worst = std::max({worst, std::abs(restarted.u()[k] - full.u()[k]), std::abs(restarted.v()[k] - full.v()[k]),
+                      std::abs(restarted.p()[k] - full.p()[k])});
+  CHECK(worst <= 1e-12);
+  CHECK(restarted.time() == full.time());
 }

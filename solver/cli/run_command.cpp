@@ -3,12 +3,15 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 
+#include "shared/atomic_file.hpp"
 #include "shared/error.hpp"
+#include "shared/hdf5_checkpoint.hpp"
 #include "shared/grid_source.hpp"
 #include "shared/vtk_writer.hpp"
 #include "solver/cli/run_context.hpp"
@@ -19,8 +22,47 @@ namespace towtank {
 namespace {
 
 struct RunArgs {
-  std::string case_file, output;
+  std::string case_file, output, restart;
+  long checkpoint_every = 0;
 };
+
+volatile std::sig_atomic_t g_signal = 0;
+void on_signal(int sig) { g_signal = sig; }
+
+// Checkpoint layout: run/step, run/dt, and the flow state under flow/ (IncompressibleFlow2d::save).
+void write_checkpoint(const std::filesystem::path& file, long step, double dt, const IncompressibleFlow2d& flow) {
+  CheckpointWriter w(file);
+  w.write("run/step", std::vector<std::int64_t>{step});
+  w.write("run/dt", std::vector<double>{dt});
+  flow.save(w, "flow");
+  w.commit();
+}
+
+long restart_from(const std::filesystem::path& file, double dt, IncompressibleFlow2d& flow) {
+  CheckpointReader r(file);
+  const std::vector<double> saved_dt = r.doubles("run/dt");
+  if (saved_dt.size() != 1 || saved_dt[0] != dt)
+    throw InputError(file.string() + ": the checkpoint was written with time.step " + (saved_dt.empty() ? "?" : std::to_string(saved_dt[0])) +
+                     ", the case has " + std::to_string(dt) + "; restart with the same step");
+  flow.restore(r, "flow", file.string());
+  const std::vector<std::int64_t> step = r.integers("run/step");
+  if (step.size() != 1) throw InputError(file.string() + ": the checkpoint's run/step is damaged");
+  return static_cast<long>(step[0]);
+}
+
+// Keeps the header and the rows up to `step` of the residual history: the rows an interrupted run
+// wrote after its last checkpoint are written again by the restarted run.
+void truncate_history(const std::filesystem::path& csv, long step) {
+  std::ifstream in(csv);
+  if (!in) throw InputError(csv.string() + ": the residual history of the interrupted run is missing; cannot continue it");
+  std::string kept, line;
+  std::getline(in, line);
+  kept = line + "\n";
+  while (std::getline(in, line))
+    if (!line.empty() && std::stol(line.substr(0, line.find(','))) <= step) kept += line + "\n";
+  in.close();
+  write_file_atomically(csv, kept);
+}
 
 // The case's one grid as a planar block: nk = 1, or the k = 0 plane of a one-cell-thick block.
 StructuredBlock planar_grid(const config::Section& c) {
@@ -81,13 +123,24 @@ int run_flow(const RunArgs& a) {
   const long progress = solver.get_int("progress_every"), vtk_every = solver.get_int("vtk_every");
   spdlog::info("grid {}: {} x {} points; Re = {}, dt = {}, {} steps at most", grid.name(), grid.ni(), grid.nj(), flow_options(c).reynolds, dt, steps);
   std::filesystem::create_directories(r.output);
-  std::ofstream history(r.output / "residuals.csv");
-  history << "step,time,velocity_change,divergence,cfl,momentum_iterations,pressure_iterations\n";
+  const std::filesystem::path checkpoint = r.output / "checkpoint.h5";
+  long first = 1;
+  if (!a.restart.empty()) {
+    first = restart_from(a.restart, dt, flow) + 1;
+    truncate_history(r.output / "residuals.csv", first - 1);
+    spdlog::info("restarted from {} at step {} (t = {})", a.restart, first - 1, flow.time());
+  }
+  std::ofstream history(r.output / "residuals.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
+  if (a.restart.empty()) history << "step,time,velocity_change,divergence,cfl,momentum_iterations,pressure_iterations\n";
   PvdSeries series(r.output / "fields.pvd");
+  for (long k = vtk_every; vtk_every > 0 && k < first; k += vtk_every)  // the interrupted run's VTK files
+    series.add(static_cast<double>(k) * dt, r.output / "fields" / ("step_" + std::to_string(k) + ".vtm"));
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   const auto start = std::chrono::steady_clock::now();
-  long n = 0;
+  long n = 0, last_checkpoint = a.restart.empty() ? 0 : first - 1;
   try {
-    for (n = 1; n <= steps; ++n) {
+    for (n = first; n <= steps; ++n) {
       StepReport2d s;
       {
         auto t = r.timers.scope("flow step");
@@ -95,7 +148,7 @@ int run_flow(const RunArgs& a) {
       }
       const double cfl = flow.max_cfl();
       char line[256];
-      std::snprintf(line, sizeof line, "%ld,%.8g,%.6e,%.6e,%.4g,%d,%d\n", n, s.time, s.velocity_change, s.divergence, cfl, s.momentum_iterations,
+      std::snprintf(line, sizeof line, "%ld,%.17g,%.6e,%.6e,%.4g,%d,%d\n", n, s.time, s.velocity_change, s.divergence, cfl, s.momentum_iterations,
                     s.pressure_iterations);
       history << line;
       const bool done = n == steps || (steady > 0 && s.velocity_change < steady);
@@ -103,11 +156,23 @@ int run_flow(const RunArgs& a) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         spdlog::info("step {:6d} t {:9.4f} |dv/dt| {:9.3e} div {:9.3e} CFL {:6.2f} its mom {:3d} p {:3d}  {:.1f} s, at most {:.0f} s left", n, s.time,
                      s.velocity_change, s.divergence, cfl, s.momentum_iterations, s.pressure_iterations, elapsed,
-                     elapsed / static_cast<double>(n) * static_cast<double>(steps - n));
+                     elapsed / static_cast<double>(n - first + 1) * static_cast<double>(steps - n));
       }
       if (vtk_every > 0 && n % vtk_every == 0) {
         auto t = r.timers.scope("VTK output");
         write_fields(r.output / "fields", "step_" + std::to_string(n), grid, flow, series);
+      }
+      if ((a.checkpoint_every > 0 && n % a.checkpoint_every == 0) || g_signal) {
+        auto t = r.timers.scope("checkpoint");
+        history.flush();
+        write_checkpoint(checkpoint, n, dt, flow);
+        last_checkpoint = n;
+      }
+      if (g_signal) {
+        history.close();
+        spdlog::warn("stopped by signal {} after step {} (t = {}): checkpoint written to {}; continue with: towtank run {} --restart {}",
+                     int(g_signal), n, flow.time(), checkpoint.string(), a.case_file, checkpoint.string());
+        return 128 + int(g_signal);
       }
       if (done) {
         if (n < steps) spdlog::info("steady: max |dv/dt| = {:.3e} < {} at step {}", s.velocity_change, steady, n);
@@ -116,7 +181,8 @@ int run_flow(const RunArgs& a) {
     }
   } catch (const DivergenceError& e) {
     history.close();
-    spdlog::error("{} The residual history is in {}.", e.what(), (r.output / "residuals.csv").string());
+    spdlog::error("{} The residual history is in {}.{}", e.what(), (r.output / "residuals.csv").string(),
+                  last_checkpoint > 0 ? " The last good checkpoint is " + checkpoint.string() + " (step " + std::to_string(last_checkpoint) + ")." : "");
     return 1;
   }
   history.close();
@@ -137,6 +203,9 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand("run", "run the flow solver on a case (2D, one block, for now)");
   cmd->add_option("case", a->case_file, "case file (YAML)")->required();
   cmd->add_option("--output", a->output, "output folder (default: the case's output.directory)");
+  cmd->add_option("--checkpoint-every", a->checkpoint_every, "write OUTPUT/checkpoint.h5 every N steps (and on SIGINT/SIGTERM always)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--restart", a->restart, "continue from a checkpoint (same case, same time step)")->check(CLI::ExistingFile);
   cmd->callback([a, &run] { run = [a] { return run_flow(*a); }; });
 }
 

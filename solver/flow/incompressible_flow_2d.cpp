@@ -368,3 +368,40 @@ StepReport2d IncompressibleFlow2d::step() {
 }
 
 }  // namespace towtank
+
+namespace towtank {
+
+void IncompressibleFlow2d::save(CheckpointWriter& w, const std::string& group) const {
+  w.write(group + "/time", std::vector<double>{time_});
+  w.write(group + "/steps", std::vector<std::int64_t>{steps_});
+  const std::pair<const char*, const std::vector<double>*> fields[] = {
+      {"u", &u_}, {"v", &v_}, {"p", &p_}, {"u_old", &u_old_}, {"v_old", &v_old_}, {"u_prev", &u_prev_}, {"v_prev", &v_prev_}, {"flux", &flux_}};
+  for (const auto& [name, values] : fields) w.write(group + "/" + name, *values);
+  for (int side = 0; side < 4; ++side) w.write(group + "/flux_side_" + std::to_string(side), flux_b_[side]);
+}
+
+void IncompressibleFlow2d::restore(const CheckpointReader& r, const std::string& group, const std::string& file) {
+  auto read = [&](const std::string& name, std::vector<double>& into) {
+    std::vector<double> v = r.doubles(group + "/" + name);
+    if (v.size() != into.size())
+      throw InputError(file + ": the checkpoint's " + name + " has " + std::to_string(v.size()) + " values, this grid needs " +
+                       std::to_string(into.size()) + " (a checkpoint of another grid?)");
+    into = std::move(v);
+  };
+  const std::vector<double> t = r.doubles(group + "/time");
+  const std::vector<std::int64_t> n = r.integers(group + "/steps");
+  if (t.size() != 1 || n.size() != 1) throw InputError(file + ": the checkpoint's " + group + "/time or steps is damaged");
+  read("u", u_);
+  read("v", v_);
+  read("p", p_);
+  read("u_old", u_old_);
+  read("v_old", v_old_);
+  read("u_prev", u_prev_);
+  read("v_prev", v_prev_);
+  read("flux", flux_);
+  for (int side = 0; side < 4; ++side) read("flux_side_" + std::to_string(side), flux_b_[side]);
+  time_ = t[0];
+  steps_ = static_cast<int>(n[0]);
+}
+
+}  // namespace towtank

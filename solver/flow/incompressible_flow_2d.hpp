@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "shared/hdf5_checkpoint.hpp"
 #include "solver/linear/hypre_solver.hpp"
 #include "solver/mesh/dual_mesh_2d.hpp"
 
@@ -92,6 +93,13 @@ class IncompressibleFlow2d {
 
   StepReport2d step();
   double time() const { return time_; }
+  int steps_done() const { return steps_; }
+
+  // The whole state a step starts from (time, step count, v^n, v^(n-1), p, face fluxes), under
+  // `group` of a checkpoint; a restored solver continues bit for bit as the saved one would.
+  // restore() throws InputError naming the file when the checkpoint is of another grid.
+  void save(CheckpointWriter& w, const std::string& group) const;
+  void restore(const CheckpointReader& r, const std::string& group, const std::string& file);
   const std::vector<double>& u() const { return u_; }
   const std::vector<double>& v() const { return v_; }
   const std::vector<double>& p() const { return p_; }

@@ -110,8 +110,13 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
   }
   // An initial guess that already solves the system (a steady state) needs no iteration, and
   // some Krylov methods break down on it.
+  // A new matrix that needs no iteration still replaces the stored one: a later call that reuses
+  // "the matrix" must not find the previous one.
   const double b_norm = norm(b), r0 = residual_norm(a, b, x);
-  if (r0 <= options_.tolerance * b_norm) return {0, b_norm > 0 ? r0 / b_norm : 0.0, true};
+  if (r0 <= options_.tolerance * b_norm) {
+    if (matrix_changed) destroy_solver(), destroy_matrix();
+    return {0, b_norm > 0 ? r0 / b_norm : 0.0, true};
+  }
   if (matrix_changed || !matrix_ || rows_ != a.rows()) {
     destroy_solver();
     destroy_matrix();

@@ -27,6 +27,34 @@ check "it wrote the sample" test "$(wc -l <"$dir/run1/samples/centre_u.csv")" = 
 check "it wrote the VTK series" bash -c "grep -c '<DataSet' '$dir/run1/fields.pvd' | grep -qx 3"
 check "it printed where the time went" says "flow step"
 
+# Checkpoint and restart: a run stopped at step 10 and restarted from its checkpoint ends exactly as
+# the uninterrupted run (residual history and samples byte for byte).
+sed 's/end: 1.0}/end: 0.5}/' "$dir/cavity.yaml" >"$dir/half.yaml"
+run_towtank run "$dir/half.yaml" --output "$dir/split" --checkpoint-every 10
+check "a run with --checkpoint-every writes the checkpoint" test -s "$dir/split/checkpoint.h5"
+run_towtank run "$dir/cavity.yaml" --output "$dir/split" --restart "$dir/split/checkpoint.h5"
+check "the restarted run says where it starts" says "restarted from $dir/split/checkpoint.h5 at step 10"
+check "restarted = uninterrupted: residual history" cmp "$dir/run1/residuals.csv" "$dir/split/residuals.csv"
+check "restarted = uninterrupted: samples" cmp "$dir/run1/samples/centre_u.csv" "$dir/split/samples/centre_u.csv"
+sed 's/end: 1.0}/end: 0.1}/' "$dir/cavity.yaml" >"$dir/other_dt.yaml"
+sed -i 's/step: 0.05,/step: 0.02,/' "$dir/other_dt.yaml"
+run_towtank run "$dir/other_dt.yaml" --output "$dir/split" --restart "$dir/split/checkpoint.h5"
+check "a restart with another time step is refused" says "restart with the same step"
+# SIGTERM: the run writes a checkpoint after the current step and says how to continue.
+sed 's/end: 1.0}/end: 200.0}/; s/vtk_every: 10/vtk_every: 0/' "$dir/cavity.yaml" >"$dir/long.yaml"
+"$towtank" run "$dir/long.yaml" --output "$dir/long_cut" >"$dir/out" 2>&1 &
+pid=$!
+sleep 1
+kill -TERM $pid
+wait $pid
+echo $? >"$dir/rc"
+check "SIGTERM: exit 143" rc 143
+check "SIGTERM: says how to continue" says "--restart $dir/long_cut/checkpoint.h5"
+run_towtank run "$dir/long.yaml" --output "$dir/long_cut" --restart "$dir/long_cut/checkpoint.h5"
+check "SIGTERM: the restarted run completes" rc 0
+run_towtank run "$dir/long.yaml" --output "$dir/long_full"
+check "SIGTERM: restarted = uninterrupted" cmp "$dir/long_full/residuals.csv" "$dir/long_cut/residuals.csv"
+
 sed 's/flow: {reynolds: 100}/flow: {froude: 0.3}/' "$dir/cavity.yaml" >"$dir/no_re.yaml"
 run_towtank run "$dir/no_re.yaml" --output "$dir/out2"
 check "a flow case without a Reynolds number exits 2" rc 2
