@@ -39,6 +39,8 @@ target_sources(towtank_solver PRIVATE
   linear/hypre_solver.cpp
   mesh/dual_mesh_2d.cpp
   flow/incompressible_flow_2d.cpp
+  flow/wall_forces.cpp
+  flow/point_probes.cpp
   flow/flow_case.cpp
   cli/run_command.cpp
 )

@@ -46,6 +46,8 @@ const config::SectionSpec& case_schema() {
         section_list("boundaries", boundary_spec(), "flow boundary conditions on the grid's sides; sides not listed are no-slip walls"),
         section("solver", solver_spec(), "flow solver settings (PISO, linear solvers, stopping)"),
         section_list("samples", sample_spec(), "line samples along grid lines, written as CSV at the end"),
+        section("forces", forces_spec(), "wall force and moment per step (Eqs. 40-41): forces.csv"),
+        section_list("probes", probe_spec(), "point probes of u, v, p per step: probes.csv"),
         section("output", output, "what is written and where"),
         section("log", log, "logging"),
     };

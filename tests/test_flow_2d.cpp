@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "solver/flow/incompressible_flow_2d.hpp"
+#include "solver/flow/wall_forces.hpp"
 #include "solver/mesh/dual_mesh_2d.hpp"
 
 using namespace towtank;
@@ -263,4 +264,37 @@ TEST_CASE("a run restored from a checkpoint continues exactly as the uninterrupt
                       std::abs(restarted.p()[k] - full.p()[k])});
   CHECK(worst <= 1e-12);
   CHECK(restarted.time() == full.time());
+}
+
+TEST_CASE("wall forces: pressure and viscous parts exact for linear fields (Eqs. 40-41)", "[flow2d][forces]") {
+  // A sheared grid with straight sides: x = s + 0.3 t, y = 0.8 t, s, t in [0, 1] (area 0.8).
+  StructuredBlock b("sheared", 13, 9, 1);
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 13; ++i) {
+      const double s = std::pow(i / 12.0, 1.3), t = j / 8.0;
+      b.set_point(i, j, 0, {s + 0.3 * t, 0.8 * t, 0});
+    }
+  const DualMesh2d mesh(b);
+  std::vector<double> zero(mesh.nodes(), 0.0), p(mesh.nodes()), u(mesh.nodes());
+  for (std::size_t k = 0; k < mesh.nodes(); ++k) {
+    p[k] = 2 * mesh.point(k).x() + 3 * mesh.point(k).y() + 1;
+    u[k] = mesh.point(k).y();  // Couette: u = y, v = 0
+  }
+  // Around the whole boundary: sum p S = integral of grad p = 0.8 (2, 3).
+  const WallForce2d all = wall_force(mesh, zero, zero, p, 50, {true, true, true, true}, Eigen::Vector2d::Zero());
+  CHECK(all.pressure.x() == Approx(1.6).epsilon(1e-12));
+  CHECK(all.pressure.y() == Approx(2.4).epsilon(1e-12));
+  CHECK(all.viscous.norm() == 0);
+  // A uniform pressure on a closed boundary: no force, no moment.
+  const std::vector<double> one(mesh.nodes(), 1.0);
+  const WallForce2d uniform = wall_force(mesh, zero, zero, one, 50, {true, true, true, true}, Eigen::Vector2d(0.3, 0.2));
+  CHECK(uniform.total().norm() < 1e-14);
+  CHECK(std::abs(uniform.moment()) < 1e-14);
+  // Couette flow drags the bottom wall (j = 0, length 1) forward with tau = (du/dy) / Re.
+  const WallForce2d bottom = wall_force(mesh, u, zero, zero, 50, {false, false, true, false}, Eigen::Vector2d::Zero());
+  CHECK(bottom.viscous.x() == Approx(1.0 / 50).epsilon(1e-12));
+  CHECK(std::abs(bottom.viscous.y()) < 1e-14);
+  // and the top wall (moving with the fluid above it) back with the same force.
+  const WallForce2d top = wall_force(mesh, u, zero, zero, 50, {false, false, false, true}, Eigen::Vector2d::Zero());
+  CHECK(top.viscous.x() == Approx(-1.0 / 50).epsilon(1e-12));
 }

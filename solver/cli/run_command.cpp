@@ -17,6 +17,8 @@
 #include "solver/cli/run_context.hpp"
 #include "solver/flow/flow_case.hpp"
 #include "solver/flow/incompressible_flow_2d.hpp"
+#include "solver/flow/point_probes.hpp"
+#include "solver/flow/wall_forces.hpp"
 
 namespace towtank {
 namespace {
@@ -135,6 +137,30 @@ int run_flow(const RunArgs& a) {
   PvdSeries series(r.output / "fields.pvd");
   for (long k = vtk_every; vtk_every > 0 && k < first; k += vtk_every)  // the interrupted run's VTK files
     series.add(static_cast<double>(k) * dt, r.output / "fields" / ("step_" + std::to_string(k) + ".vtm"));
+  // Wall forces and point probes, one row per step (appended to on a restart, like the residuals).
+  std::ofstream forces_csv, probes_csv;
+  std::array<bool, 4> walls{};
+  double l_ref = 1;
+  Eigen::Vector2d moment_centre = Eigen::Vector2d::Zero();
+  const auto mode = a.restart.empty() ? std::ios::trunc : std::ios::app;
+  if (c.has("forces")) {
+    const config::Section& fs = c.section("forces");
+    walls = force_walls(fs);
+    l_ref = fs.get_real("reference_length");
+    moment_centre = fs.get_vector("moment_centre").head<2>();
+    if (!a.restart.empty()) truncate_history(r.output / "forces.csv", first - 1);
+    forces_csv.open(r.output / "forces.csv", mode);
+    if (a.restart.empty()) forces_csv << "step,time,fx_pressure,fy_pressure,fx_viscous,fy_viscous,cx,cy,mz,cm\n";
+  }
+  std::vector<ProbePoint> probe_points;
+  if (c.has("probes"))
+    for (const config::Section& pr : c.list("probes")) probe_points.push_back({pr.get_text("name"), pr.get_vector("point")});
+  const PointProbes2d probes(grid, probe_points, a.case_file);
+  if (!probes.empty()) {
+    if (!a.restart.empty()) truncate_history(r.output / "probes.csv", first - 1);
+    probes_csv.open(r.output / "probes.csv", mode);
+    if (a.restart.empty()) probes.write_header(probes_csv);
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto start = std::chrono::steady_clock::now();
@@ -151,6 +177,14 @@ int run_flow(const RunArgs& a) {
       std::snprintf(line, sizeof line, "%ld,%.17g,%.6e,%.6e,%.4g,%d,%d\n", n, s.time, s.velocity_change, s.divergence, cfl, s.momentum_iterations,
                     s.pressure_iterations);
       history << line;
+      if (forces_csv.is_open()) {
+        const WallForce2d f = wall_force(mesh, flow.u(), flow.v(), flow.p(), flow_options(c).reynolds, walls, moment_centre);
+        const Eigen::Vector2d cf = f.total() / (0.5 * l_ref);
+        std::snprintf(line, sizeof line, "%ld,%.17g,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e\n", n, s.time, f.pressure.x(), f.pressure.y(),
+                      f.viscous.x(), f.viscous.y(), cf.x(), cf.y(), f.moment(), f.moment() / (0.5 * l_ref * l_ref));
+        forces_csv << line;
+      }
+      if (probes_csv.is_open()) probes.write_row(probes_csv, n, s.time, flow.u(), flow.v(), flow.p());
       const bool done = n == steps || (steady > 0 && s.velocity_change < steady);
       if (n % progress == 0 || done) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -165,6 +199,8 @@ int run_flow(const RunArgs& a) {
       if ((a.checkpoint_every > 0 && n % a.checkpoint_every == 0) || g_signal) {
         auto t = r.timers.scope("checkpoint");
         history.flush();
+        forces_csv.flush();
+        probes_csv.flush();
         write_checkpoint(checkpoint, n, dt, flow);
         last_checkpoint = n;
       }

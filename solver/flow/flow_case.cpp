@@ -1,6 +1,7 @@
 #include "solver/flow/flow_case.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 #include "shared/error.hpp"
 
@@ -47,6 +48,52 @@ config::SectionSpec sample_spec() {
   s.exactly_one_of = {{"i", "j"}};
   s.unique_in_list = {"name"};
   return s;
+}
+
+namespace {
+std::string sides_problem(const std::string& text) {
+  std::stringstream in(text);
+  std::string word;
+  int n = 0;
+  while (std::getline(in, word, ',')) {
+    word.erase(0, word.find_first_not_of(' '));
+    word.erase(word.find_last_not_of(' ') + 1);
+    if (std::find(kSideNames.begin(), kSideNames.end(), word) == kSideNames.end())
+      return "'" + word + "' is not a side (imin, imax, jmin, jmax)";
+    ++n;
+  }
+  return n == 0 ? "name at least one side" : "";
+}
+}  // namespace
+
+config::SectionSpec forces_spec() {
+  using namespace config;
+  SectionSpec s;
+  s.keys = {text("walls", "the sides whose force is integrated, e.g. 'jmin' or 'imin,jmin'").required().rule(sides_problem),
+            real("reference_length", "L_ref of the coefficients C = F / (U0^2 L_ref / 2)").above(0).with_default(1.0),
+            vector3("moment_centre", "the point moments are taken about").with_default(Eigen::Vector3d(0, 0, 0))};
+  return s;
+}
+
+config::SectionSpec probe_spec() {
+  using namespace config;
+  SectionSpec s;
+  s.keys = {text("name", "the probe's name: columns <name>_u, <name>_v, <name>_p of probes.csv").required(),
+            vector3("point", "where (z ignored in 2D); interpolated bilinearly in the grid cell that holds it").required()};
+  s.unique_in_list = {"name"};
+  return s;
+}
+
+std::array<bool, 4> force_walls(const config::Section& forces) {
+  std::array<bool, 4> walls{};
+  std::stringstream in(forces.get_text("walls"));
+  std::string word;
+  while (std::getline(in, word, ',')) {
+    word.erase(0, word.find_first_not_of(' '));
+    word.erase(word.find_last_not_of(' ') + 1);
+    walls[static_cast<std::size_t>(std::find(kSideNames.begin(), kSideNames.end(), word) - kSideNames.begin())] = true;
+  }
+  return walls;
 }
 
 std::array<BoundaryCondition2d, 4> boundary_conditions(const config::Section& c) {

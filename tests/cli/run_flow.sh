@@ -18,6 +18,10 @@ time: {step: 0.05, end: 1.0}
 solver: {progress_every: 5, vtk_every: 10}
 samples:
   - {name: centre_u, i: 8}
+forces: {walls: jmax, moment_centre: [0.5, 0.5, 0]}
+probes:
+  - {name: centre, point: [0.5, 0.5, 0]}
+  - {name: near_lid, point: [0.3, 0.95, 0]}
 YAML
 run_towtank run "$dir/cavity.yaml" --output "$dir/run1"
 check "a small cavity runs with exit 0" rc 0
@@ -26,6 +30,12 @@ check "it wrote 20 steps of residual history" test "$(wc -l <"$dir/run1/residual
 check "it wrote the sample" test "$(wc -l <"$dir/run1/samples/centre_u.csv")" = 18
 check "it wrote the VTK series" bash -c "grep -c '<DataSet' '$dir/run1/fields.pvd' | grep -qx 3"
 check "it printed where the time went" says "flow step"
+check "it wrote 20 steps of wall forces" test "$(wc -l <"$dir/run1/forces.csv")" = 21
+check "forces.csv has its header" bash -c "head -1 '$dir/run1/forces.csv' | grep -q '^step,time,fx_pressure,fy_pressure,fx_viscous'"
+check "the fluid holds the lid back (fx_viscous < 0)" awk -F, 'END { exit !($5 < 0) }' "$dir/run1/forces.csv"
+check "it wrote 20 steps of probes" test "$(wc -l <"$dir/run1/probes.csv")" = 21
+check "probes.csv names its columns" bash -c "head -1 '$dir/run1/probes.csv' | grep -q 'centre_u,centre_v,centre_p,near_lid_u'"
+check "the flow near the lid follows it (near_lid_u > 0)" awk -F, 'END { exit !($6 > 0) }' "$dir/run1/probes.csv"
 
 # Checkpoint and restart: a run stopped at step 10 and restarted from its checkpoint ends exactly as
 # the uninterrupted run (residual history and samples byte for byte).
@@ -36,6 +46,8 @@ run_towtank run "$dir/cavity.yaml" --output "$dir/split" --restart "$dir/split/c
 check "the restarted run says where it starts" says "restarted from $dir/split/checkpoint.h5 at step 10"
 check "restarted = uninterrupted: residual history" cmp "$dir/run1/residuals.csv" "$dir/split/residuals.csv"
 check "restarted = uninterrupted: samples" cmp "$dir/run1/samples/centre_u.csv" "$dir/split/samples/centre_u.csv"
+check "restarted = uninterrupted: forces" cmp "$dir/run1/forces.csv" "$dir/split/forces.csv"
+check "restarted = uninterrupted: probes" cmp "$dir/run1/probes.csv" "$dir/split/probes.csv"
 sed 's/end: 1.0}/end: 0.1}/' "$dir/cavity.yaml" >"$dir/other_dt.yaml"
 sed -i 's/step: 0.05,/step: 0.02,/' "$dir/other_dt.yaml"
 run_towtank run "$dir/other_dt.yaml" --output "$dir/split" --restart "$dir/split/checkpoint.h5"
@@ -55,6 +67,10 @@ check "SIGTERM: the restarted run completes" rc 0
 run_towtank run "$dir/long.yaml" --output "$dir/long_full"
 check "SIGTERM: restarted = uninterrupted" cmp "$dir/long_full/residuals.csv" "$dir/long_cut/residuals.csv"
 
+sed 's/point: \[0.3, 0.95, 0\]/point: [1.3, 0.95, 0]/' "$dir/cavity.yaml" >"$dir/probe_out.yaml"
+run_towtank run "$dir/probe_out.yaml" --output "$dir/out5"
+check "a probe outside the grid exits 2" rc 2
+check "the message names the probe" says "probes[1] 'near_lid' at (1.3, 0.95) lies outside the grid"
 sed 's/flow: {reynolds: 100}/flow: {froude: 0.3}/' "$dir/cavity.yaml" >"$dir/no_re.yaml"
 run_towtank run "$dir/no_re.yaml" --output "$dir/out2"
 check "a flow case without a Reynolds number exits 2" rc 2

@@ -1,0 +1,53 @@
+#include "solver/flow/point_probes.hpp"
+
+#include <cstdio>
+
+#include "shared/error.hpp"
+#include "suggar_like/grid_locator.hpp"
+
+namespace towtank {
+
+PointProbes2d::PointProbes2d(const StructuredBlock& grid, std::vector<ProbePoint> probes, const std::string& where) {
+  const connectivity::GridLocator locator(grid, false);
+  for (std::size_t n = 0; n < probes.size(); ++n) {
+    ProbePoint& pr = probes[n];
+    pr.point.z() = grid.z()[0];
+    const auto hit = locator.locate(pr.point);
+    if (!hit) {
+      char xy[64];
+      std::snprintf(xy, sizeof xy, "(%g, %g)", pr.point.x(), pr.point.y());
+      throw InputError(where + ": probes[" + std::to_string(n) + "] '" + pr.name + "' at " + xy +
+                       " lies outside the grid; move it inside");
+    }
+    const connectivity::CellWeights w = connectivity::trilinear_weights(hit->xi, true);
+    Located l{pr, {}, {}};
+    for (int c = 0; c < 4; ++c) {
+      l.nodes[c] = grid.index(hit->cell.i + (c & 1), hit->cell.j + ((c >> 1) & 1), 0);
+      l.weights[c] = w[c];
+    }
+    probes_.push_back(l);
+  }
+}
+
+void PointProbes2d::write_header(std::ostream& out) const {
+  out << "step,time";
+  for (const Located& l : probes_) out << "," << l.probe.name << "_u," << l.probe.name << "_v," << l.probe.name << "_p";
+  out << "\n";
+}
+
+void PointProbes2d::write_row(std::ostream& out, long step, double time, const std::vector<double>& u, const std::vector<double>& v,
+                              const std::vector<double>& p) const {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%ld,%.17g", step, time);
+  out << buf;
+  for (const Located& l : probes_)
+    for (const std::vector<double>* f : {&u, &v, &p}) {
+      double value = 0;
+      for (int c = 0; c < 4; ++c) value += l.weights[c] * (*f)[l.nodes[c]];
+      std::snprintf(buf, sizeof buf, ",%.10e", value);
+      out << buf;
+    }
+  out << "\n";
+}
+
+}  // namespace towtank

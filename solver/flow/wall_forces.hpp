@@ -1,0 +1,31 @@
+#pragma once
+// Force and moment of the fluid on walls of a 2D block, Eqs. (40)-(41) of the seed paper without
+// the free-surface terms, per unit span:
+//   F = sum over wall nodes of [ p S - tau . S ],   tau = (grad v + grad v^T) / Re,
+//   M_z = sum of (r - r_c) x dF,
+// with S the node's outward boundary area (it points from the fluid into the wall; the body's
+// normal into the fluid is -S). The pressure part is exact for pressures linear along straight
+// sides, the viscous part for linear velocity fields (node gradients are exact for those).
+// Coefficients C = F / (1/2 U0^2 L_ref), C_m = M_z / (1/2 U0^2 L_ref^2), in the project's units.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "solver/mesh/dual_mesh_2d.hpp"
+
+namespace towtank {
+
+struct WallForce2d {
+  Eigen::Vector2d pressure = Eigen::Vector2d::Zero();
+  Eigen::Vector2d viscous = Eigen::Vector2d::Zero();
+  double moment_pressure = 0, moment_viscous = 0;  // about the moment centre, +z
+  Eigen::Vector2d total() const { return pressure + viscous; }
+  double moment() const { return moment_pressure + moment_viscous; }
+};
+
+// `walls[s]`: whether side s (imin, imax, jmin, jmax) is counted. A corner node shared by two
+// counted sides contributes its area on each.
+WallForce2d wall_force(const DualMesh2d& mesh, const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& p,
+                       double reynolds, const std::array<bool, 4>& walls, const Eigen::Vector2d& moment_centre);
+
+}  // namespace towtank
