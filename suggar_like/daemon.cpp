@@ -39,7 +39,9 @@ pr::Ready answer(ConnectivityEngine& engine, Assembly& a, pr::Carrier& carrier, 
   const AssemblyStats& s = engine.last_stats();
   pr::Ready r;
   r.answered = seq;
+  const auto t0 = std::chrono::steady_clock::now();
   r.dci = carrier.put_dci(d, seq);
+  spdlog::debug("DCI put on the carrier in {:.4f} s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   r.receptors = s.receptors();
   r.orphans = s.orphans();
   for (const auto& g : s.grids) r.holes += g.holes;

@@ -1,5 +1,7 @@
 #include "solver/overset/connectivity_backend.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <filesystem>
 
@@ -79,7 +81,10 @@ class DaemonBackend : public ConnectivityBackend {
       if (ready.answered != seq)
         throw ConnectivityLost(at(r) + ": READY answers request " + std::to_string(ready.answered) + ", not " + std::to_string(seq));
       assembly_seconds_ += ready.seconds;
-      return carrier_->get_dci(ready.dci);
+      const auto t0 = std::chrono::steady_clock::now();
+      DomainConnectivity d = carrier_->get_dci(ready.dci);
+      spdlog::debug("{}: DCI read from the carrier in {:.4f} s", at(r), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      return d;
     } catch (const pr::PeerGone& e) {
       throw ConnectivityLost("connectivity daemon exited at " + at(r) + " (" + e.what() + "); its log is beside " +
                              options_.run_dir + ": see why it stopped, then restart from the last checkpoint");

@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <iostream>
 
 #include "shared/error.hpp"
@@ -19,7 +20,7 @@ void add_serve_command(CLI::App& app, int& status) {
   cmd->add_option("--debug-delay", o->debug_delay, "seconds added to every assembly (for fault tests)");
   cmd->callback([o, log_file, &status] {
     try {
-      logging::init_console(spdlog::level::info);
+      logging::init_console(std::getenv("TOWTANK_DEBUG") ? spdlog::level::debug : spdlog::level::info);
       if (!log_file->empty()) logging::add_run_log(*log_file, spdlog::level::info);
       status = serve(*o);
     } catch (const std::exception& e) {
