@@ -143,10 +143,14 @@ int drive(DriveOptions o) {
   if (status == 0) backend->shutdown();
   const double n = std::max<double>(1, double(backend->requests()));
   const double overhead = backend->wait_seconds() - backend->assembly_seconds();
+  std::vector<double> each = backend->overheads();
+  std::sort(each.begin(), each.end());
+  const double median = each.empty() ? 0.0 : each[each.size() / 2];
   spdlog::info("drive: {} connectivity requests through the {} backend, {:.3f} s waiting for connectivity ({:.3f} ms each), "
-               "of which signalling and transfer {:.3f} ms each ({:.2f} % of the assembly time)",
+               "of which signalling and transfer {:.3f} ms each ({:.2f} % of the assembly time; median {:.3f} ms, {:.2f} %)",
                backend->requests(), o.backend.kind, backend->wait_seconds(), 1e3 * backend->wait_seconds() / n, 1e3 * overhead / n,
-               backend->assembly_seconds() > 0 ? 100 * overhead / backend->assembly_seconds() : 0.0);
+               backend->assembly_seconds() > 0 ? 100 * overhead / backend->assembly_seconds() : 0.0, 1e3 * median,
+               backend->assembly_seconds() > 0 ? 100 * median * n / backend->assembly_seconds() : 0.0);
   return status;
 }
 

@@ -135,8 +135,11 @@ std::string recorded_dci_name(std::int64_t step, std::int64_t iteration) {
 
 DomainConnectivity ConnectivityBackend::update(const ConnectivityRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double assembled_before = assembly_seconds();
   DomainConnectivity d = fetch(request);
-  wait_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  wait_seconds_ += waited;
+  overheads_.push_back(waited - (assembly_seconds() - assembled_before));
   ++requests_;
   if (!record_dir_.empty()) connectivity::write_dci(std::filesystem::path(record_dir_) / recorded_dci_name(request.step, request.iteration), d);
   return d;

@@ -40,6 +40,8 @@ class ConnectivityBackend {
   // for the in-process engine): the rest is signalling and transfer.
   virtual double assembly_seconds() const { return wait_seconds_; }
   std::size_t requests() const { return requests_; }
+  // Per request: the wait less the connectivity's own time (signalling and transfer), seconds.
+  const std::vector<double>& overheads() const { return overheads_; }
 
  protected:
   virtual connectivity::DomainConnectivity fetch(const ConnectivityRequest& request) = 0;
@@ -47,6 +49,7 @@ class ConnectivityBackend {
  private:
   double wait_seconds_ = 0;
   std::size_t requests_ = 0;
+  std::vector<double> overheads_;
   std::string record_dir_;
   friend std::unique_ptr<ConnectivityBackend> make_backend(const struct BackendOptions&, connectivity::Assembly&);
 };
