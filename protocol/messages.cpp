@@ -133,4 +133,14 @@ ErrorMessage decode_error(const Frame& f) {
   return m;
 }
 
+void decode_any(const Frame& f) {
+  switch (f.type) {
+    case MessageType::Hello: decode_hello(f); break;
+    case MessageType::Motion: decode_motion(f); break;
+    case MessageType::Ready: decode_ready(f); break;
+    case MessageType::Error: decode_error(f); break;
+    case MessageType::Shutdown: break;
+  }
+}
+
 }  // namespace towtank::protocol

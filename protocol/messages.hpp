@@ -54,5 +54,7 @@ Hello decode_hello(const Frame& f);
 Motion decode_motion(const Frame& f);
 Ready decode_ready(const Frame& f);
 ErrorMessage decode_error(const Frame& f);
+// Decodes the payload of a frame of any type, only to check it (fuzzing, tests).
+void decode_any(const Frame& f);
 
 }  // namespace towtank::protocol

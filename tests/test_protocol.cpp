@@ -144,14 +144,7 @@ TEST_CASE("100,000 mutated frames go through the decoder without a crash", "[pro
       for (auto& c : f) c = std::uint8_t(rng());
     }
     try {
-      const Frame fr = decode_frame(f.data(), f.size());
-      switch (fr.type) {
-        case MessageType::Hello: decode_hello(fr); break;
-        case MessageType::Motion: decode_motion(fr); break;
-        case MessageType::Ready: decode_ready(fr); break;
-        case MessageType::Error: decode_error(fr); break;
-        case MessageType::Shutdown: break;
-      }
+      decode_any(decode_frame(f.data(), f.size()));
       ++accepted;
     } catch (const ProtocolError&) {
       ++refused;

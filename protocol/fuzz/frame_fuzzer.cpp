@@ -9,14 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace towtank::protocol;
   try {
-    const Frame f = decode_frame(data, size);
-    switch (f.type) {
-      case MessageType::Hello: decode_hello(f); break;
-      case MessageType::Motion: decode_motion(f); break;
-      case MessageType::Ready: decode_ready(f); break;
-      case MessageType::Error: decode_error(f); break;
-      case MessageType::Shutdown: break;
-    }
+    decode_any(decode_frame(data, size));
   } catch (const ProtocolError&) {
   }
   return 0;

@@ -75,19 +75,6 @@ std::int64_t restart_from(const std::filesystem::path& file, double dt, std::vec
   return step[0];
 }
 
-// Keeps the header and the rows up to `time` of a motion history: rows an interrupted run wrote
-// after its last checkpoint are written again by the restarted run.
-void truncate_history(const std::filesystem::path& csv, double time) {
-  std::ifstream in(csv);
-  if (!in) throw InputError(csv.string() + ": the motion history of the interrupted run is missing; cannot continue it");
-  std::string kept, line;
-  std::getline(in, line);
-  kept = line + "\n";
-  while (std::getline(in, line))
-    if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= time + 1e-9) kept += line + "\n";
-  in.close();
-  write_file_atomically(csv, kept);
-}
 
 int run_motions(const Args& a) {
   RunContext r = open_run(a.case_file, a.output);

@@ -52,19 +52,6 @@ long restart_from(const std::filesystem::path& file, double dt, IncompressibleFl
   return static_cast<long>(step[0]);
 }
 
-// Keeps the header and the rows up to `step` of the residual history: the rows an interrupted run
-// wrote after its last checkpoint are written again by the restarted run.
-void truncate_history(const std::filesystem::path& csv, long step) {
-  std::ifstream in(csv);
-  if (!in) throw InputError(csv.string() + ": the residual history of the interrupted run is missing; cannot continue it");
-  std::string kept, line;
-  std::getline(in, line);
-  kept = line + "\n";
-  while (std::getline(in, line))
-    if (!line.empty() && std::stol(line.substr(0, line.find(','))) <= step) kept += line + "\n";
-  in.close();
-  write_file_atomically(csv, kept);
-}
 
 // The case's one grid as a planar block: nk = 1, or the k = 0 plane of a one-cell-thick block.
 StructuredBlock planar_grid(const config::Section& c) {
@@ -129,7 +116,7 @@ int run_flow(const RunArgs& a) {
   long first = 1;
   if (!a.restart.empty()) {
     first = restart_from(a.restart, dt, flow) + 1;
-    truncate_history(r.output / "residuals.csv", first - 1);
+    truncate_history(r.output / "residuals.csv", double(first - 1));
     spdlog::info("restarted from {} at step {} (t = {})", a.restart, first - 1, flow.time());
   }
   std::ofstream history(r.output / "residuals.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
@@ -148,7 +135,7 @@ int run_flow(const RunArgs& a) {
     walls = force_walls(fs);
     l_ref = fs.get_real("reference_length");
     moment_centre = fs.get_vector("moment_centre").head<2>();
-    if (!a.restart.empty()) truncate_history(r.output / "forces.csv", first - 1);
+    if (!a.restart.empty()) truncate_history(r.output / "forces.csv", double(first - 1));
     forces_csv.open(r.output / "forces.csv", mode);
     if (a.restart.empty()) forces_csv << "step,time,fx_pressure,fy_pressure,fx_viscous,fy_viscous,cx,cy,mz,cm\n";
   }
@@ -157,7 +144,7 @@ int run_flow(const RunArgs& a) {
     for (const config::Section& pr : c.list("probes")) probe_points.push_back({pr.get_text("name"), pr.get_vector("point")});
   const PointProbes2d probes(grid, probe_points, a.case_file);
   if (!probes.empty()) {
-    if (!a.restart.empty()) truncate_history(r.output / "probes.csv", first - 1);
+    if (!a.restart.empty()) truncate_history(r.output / "probes.csv", double(first - 1));
     probes_csv.open(r.output / "probes.csv", mode);
     if (a.restart.empty()) probes.write_header(probes_csv);
   }

@@ -2,6 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <fstream>
+
+#include "shared/atomic_file.hpp"
 #include "shared/error.hpp"
 #include "shared/logging.hpp"
 #include "solver/case_schema.hpp"
@@ -30,6 +33,18 @@ double gravity_of(const config::Section& c, const std::string& needed_for) {
   if (!flow.has("froude")) flow.fail("froude", "the case needs a Froude number (flow: {froude: ...}) for " + needed_for);
   const double fr = flow.get_real("froude");
   return 1.0 / (fr * fr);
+}
+
+void truncate_history(const std::filesystem::path& csv, double last) {
+  std::ifstream in(csv);
+  if (!in) throw InputError(csv.string() + ": the history of the interrupted run is missing; cannot continue it");
+  std::string kept, line;
+  std::getline(in, line);
+  kept = line + "\n";
+  while (std::getline(in, line))
+    if (!line.empty() && std::stod(line.substr(0, line.find(','))) <= last + 1e-9) kept += line + "\n";
+  in.close();
+  write_file_atomically(csv, kept);
 }
 
 }  // namespace towtank

@@ -22,4 +22,9 @@ RunContext open_run(const std::string& case_file, const std::string& output_over
 // 1/Fr^2 from flow.froude; fails naming the key when the case has no Froude number.
 double gravity_of(const config::Section& c, const std::string& needed_for);
 
+// Keeps the header and the rows whose first column (a time or a step) is at most `last` of a
+// history an interrupted run wrote: the rows after its last checkpoint are written again by the
+// restarted run. InputError when the file is missing.
+void truncate_history(const std::filesystem::path& csv, double last);
+
 }  // namespace towtank
