@@ -49,10 +49,7 @@ std::vector<std::uint8_t> dci_to_blob(const DomainConnectivity& d) {
     // iblank values are -1, 0, 1: one byte each on the wire.
     std::vector<std::int8_t> ib(d.iblank[g].begin(), d.iblank[g].end());
     put_array(w, ib);
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) w.f64(d.transforms[g].rotation(r, c));
-      w.f64(d.transforms[g].translation[r]);
-    }
+    put_transform(w, d.transforms[g]);
   }
   put_array(w, d.receptors);
   w.u64(d.orphans.size());
@@ -88,12 +85,7 @@ DomainConnectivity dci_from_blob(const std::uint8_t* data, std::size_t size) {
     d.iblank.emplace_back(ib.begin(), ib.end());
     if (d.iblank.back().size() != std::size_t(n[0]) * std::size_t(n[1]) * std::size_t(n[2]))
       throw ProtocolError("DCI blob: grid " + std::to_string(g) + "'s iblank does not match its dimensions");
-    RigidTransform t;
-    for (int i = 0; i < 3; ++i) {
-      for (int c = 0; c < 3; ++c) t.rotation(i, c) = r.f64("rotation");
-      t.translation[i] = r.f64("translation");
-    }
-    d.transforms.push_back(t);
+    d.transforms.push_back(get_transform(r, "DCI blob"));
   }
   d.receptors = get_array<connectivity::Receptor>(r, "receptors");
   const std::uint64_t orphans = r.u64("orphans");

@@ -11,24 +11,6 @@ void expect(const Frame& f, MessageType t) {
                         std::to_string(f.sequence) + ")");
 }
 
-void put_transform(ByteWriter& w, const RigidTransform& t) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) w.f64(t.rotation(r, c));
-  for (int r = 0; r < 3; ++r) w.f64(t.translation[r]);
-}
-
-RigidTransform get_transform(ByteReader& r) {
-  RigidTransform t;
-  for (int i = 0; i < 3; ++i)
-    for (int c = 0; c < 3; ++c) t.rotation(i, c) = r.f64("rotation");
-  for (int i = 0; i < 3; ++i) t.translation[i] = r.f64("translation");
-  if (!t.rotation.allFinite() || !t.translation.allFinite()) throw ProtocolError("MOTION: a transform is not finite");
-  if ((t.rotation * t.rotation.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
-      t.rotation.determinant() < 0)
-    throw ProtocolError("MOTION: a rotation matrix is not a proper rotation");
-  return t;
-}
-
 }  // namespace
 
 std::vector<std::uint8_t> encode(const Hello& m) {
@@ -96,7 +78,7 @@ Motion decode_motion(const Frame& f) {
   for (std::uint32_t o = 0; o < n; ++o) {
     ObjectPlacement p;
     p.object = r.text("object", 256);
-    p.local = get_transform(r);
+    p.local = get_transform(r, "MOTION");
     m.objects.push_back(std::move(p));
   }
   const std::uint8_t conform = r.u8("conform_free_surface");

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "shared/rigid_transform.hpp"
+
 namespace towtank::protocol {
 
 class ProtocolError : public std::runtime_error {
@@ -101,5 +103,24 @@ class ByteReader {
   std::size_t n_, at_ = 0;
   std::string what_;
 };
+
+// A rigid transform on the wire: the rotation's 9 entries row by row, then the translation.
+inline void put_transform(ByteWriter& w, const RigidTransform& t) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) w.f64(t.rotation(r, c));
+  for (int r = 0; r < 3; ++r) w.f64(t.translation[r]);
+}
+
+// The same read back, refused (naming `what`) unless finite with a proper rotation.
+inline RigidTransform get_transform(ByteReader& r, const std::string& what) {
+  RigidTransform t;
+  for (int i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) t.rotation(i, c) = r.f64("rotation");
+  for (int i = 0; i < 3; ++i) t.translation[i] = r.f64("translation");
+  if (!t.rotation.allFinite() || !t.translation.allFinite()) throw ProtocolError(what + ": a transform is not finite");
+  if ((t.rotation * t.rotation.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || t.rotation.determinant() < 0)
+    throw ProtocolError(what + ": a rotation matrix is not a proper rotation");
+  return t;
+}
 
 }  // namespace towtank::protocol

@@ -206,8 +206,10 @@ void ConnectivityEngine::search_grid(std::size_t g, const std::vector<RigidTrans
     const StructuredBlock& hb = assembly_.grids[h].block;
     const auto& hf = state_[h]->flags;
     const int corners = hb.is_planar() ? 4 : 8;
-    for (int q = 0; q < corners; ++q)
-      if (hf[hb.index(cell.i + (q & 1), cell.j + ((q >> 1) & 1), cell.k + (q >> 2))] & (kMandatory | kCut)) return false;
+    for (int q = 0; q < corners; ++q) {
+      const IJK corner = cell_corner(cell, q);
+      if (hf[hb.index(corner.i, corner.j, corner.k)] & (kMandatory | kCut)) return false;
+    }
     return true;
   };
   const std::int64_t lines = std::int64_t(b.nj()) * b.nk();
@@ -370,7 +372,8 @@ bool ConnectivityEngine::choose_donors(std::size_t g) {
       const int corners = hb.is_planar() ? 4 : 8;
       bool hole = false, all_field = true;
       for (int q = 0; q < corners; ++q) {
-        const std::int8_t st = hs[hb.index(cell.i + (q & 1), cell.j + ((q >> 1) & 1), cell.k + (q >> 2))];
+        const IJK corner = cell_corner(cell, q);
+        const std::int8_t st = hs[hb.index(corner.i, corner.j, corner.k)];
         hole = hole || st == kHole;
         all_field = all_field && st == kField;
       }

@@ -32,7 +32,7 @@ ConformationStats conform_free_surface(const Assembly& assembly, DomainConnectiv
     bool any_air = false;
     const Eigen::Vector3d xp = tr.apply(rb.point(r.ijk.i, r.ijk.j, r.ijk.k));
     for (int c = 0; c < corners; ++c) {
-      const int i = r.donor.i + (c & 1), j = r.donor.j + ((c >> 1) & 1), k = r.donor.k + (c >> 2);
+      const auto [i, j, k] = cell_corner(r.donor, c);
       const Eigen::Vector3d xd = td.apply(db.point(i, j, k));
       const double phi_d = phi[r.donor_grid][db.index(i, j, k)];
       cell.x[c] = xd;

@@ -72,7 +72,10 @@ CellCorners GridLocator::corners(const IJK& c) const {
   CellCorners cell;
   cell.planar = planar_;
   const int n = planar_ ? 4 : 8;
-  for (int q = 0; q < n; ++q) cell.x[q] = block_.point(c.i + (q & 1), c.j + ((q >> 1) & 1), c.k + (q >> 2));
+  for (int q = 0; q < n; ++q) {
+    const IJK p = cell_corner(c, q);
+    cell.x[q] = block_.point(p.i, p.j, p.k);
+  }
   return cell;
 }
 

@@ -10,9 +10,14 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "shared/structured_block.hpp"
+
 namespace towtank::connectivity {
 
 using CellWeights = std::array<double, 8>;
+
+// The grid point of corner c of the cell whose lower corner is `cell`.
+inline IJK cell_corner(const IJK& cell, int c) { return {cell.i + (c & 1), cell.j + ((c >> 1) & 1), cell.k + (c >> 2)}; }
 
 struct CellCorners {
   std::array<Eigen::Vector3d, 8> x;

@@ -22,7 +22,8 @@ PointProbes2d::PointProbes2d(const StructuredBlock& grid, std::vector<ProbePoint
     const connectivity::CellWeights w = connectivity::trilinear_weights(hit->xi, true);
     Located l{pr, {}, {}};
     for (int c = 0; c < 4; ++c) {
-      l.nodes[c] = grid.index(hit->cell.i + (c & 1), hit->cell.j + ((c >> 1) & 1), 0);
+      const IJK p = connectivity::cell_corner(hit->cell, c);
+      l.nodes[c] = grid.index(p.i, p.j, 0);
       l.weights[c] = w[c];
     }
     probes_.push_back(l);
