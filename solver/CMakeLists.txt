@@ -35,6 +35,7 @@ target_sources(towtank_solver PRIVATE propeller/hough_ordway.cpp propeller/prope
 # The flow solver core: MPI, hypre, the dual mesh, the incompressible PISO solver.
 target_sources(towtank_solver PRIVATE
   parallel/mpi_session.cpp
+  parallel/node_partition.cpp
   linear/sparse_matrix.cpp
   linear/hypre_solver.cpp
   mesh/dual_mesh_2d.cpp

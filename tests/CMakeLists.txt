@@ -18,6 +18,7 @@ add_executable(unit_tests
   test_hdf5_checkpoint.cpp
   test_flow_2d.cpp
   test_flow_multiblock.cpp
+  test_flow_mpi.cpp
   test_connectivity_geometry.cpp
   test_connectivity_assembly.cpp
   test_protocol.cpp
@@ -25,6 +26,11 @@ add_executable(unit_tests
 target_link_libraries(unit_tests PRIVATE towtank_solver towtank_connectivity Catch2::Catch2 towtank_warnings)
 target_compile_definitions(unit_tests PRIVATE TOWTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(unit_tests)
+
+# The flow solver on two MPI ranks (OpenMPI refuses root without the two variables; CI runs as root).
+find_program(MPIEXEC_PROGRAM NAMES mpiexec mpirun REQUIRED)
+add_test(NAME mpi.flow_two_ranks COMMAND ${MPIEXEC_PROGRAM} -np 2 --oversubscribe $<TARGET_FILE:unit_tests> "[mpi]")
+set_tests_properties(mpi.flow_two_ranks PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" PROCESSORS 2)
 
 # Command-line checks against the real executable (exit codes, messages, files written).
 add_test(NAME cli.grid_tool COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/grid_tool.sh $<TARGET_FILE:towtank>)
@@ -34,5 +40,7 @@ add_test(NAME vtk.paraview_reads_output
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview_reads.sh $<TARGET_FILE:towtank> ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME cli.motions_and_waves COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/motion_commands.sh $<TARGET_FILE:towtank> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.run_flow COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_flow.sh $<TARGET_FILE:towtank>)
+add_test(NAME cli.run_flow_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_flow_mpi.sh $<TARGET_FILE:towtank>)
+set_tests_properties(cli.run_flow_mpi PROPERTIES PROCESSORS 2)
 add_test(NAME cli.suggar_like COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/suggar_like.sh $<TARGET_FILE:suggar_like> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.protocol COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/protocol.sh $<TARGET_FILE:towtank> $<TARGET_FILE:suggar_like> ${PROJECT_SOURCE_DIR})

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  int rank = 0;
   try {
     logging::init_console(logging::parse_level(log_level));
     if (print_schema) {
@@ -62,9 +63,13 @@ int main(int argc, char** argv) {
       return 2;
     }
     MpiSession mpi(&argc, &argv);
+    // Under mpirun, rank 0 speaks for all (every rank reads the same case and fails the same way);
+    // the others print only errors.
+    rank = mpi.rank();
+    if (rank > 0) logging::init_console(spdlog::level::err);
     return run();
   } catch (const InputError& e) {
-    spdlog::error("{}", e.what());
+    if (rank == 0) spdlog::error("{}", e.what());  // every rank read the same input
     return 2;
   } catch (const std::exception& e) {
     spdlog::critical("internal error: {} (please report it with the command that caused it)", e.what());

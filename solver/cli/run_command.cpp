@@ -1,5 +1,6 @@
 #include "solver/cli/run_command.hpp"
 
+#include <mpi.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -171,7 +172,9 @@ int run_flow(const RunArgs& a) {
   const std::vector<StructuredBlock> blocks = planar_blocks(c);
   const DualMesh2d mesh(blocks);
   const std::vector<BoundaryCondition2d> bcs = boundary_conditions(c, mesh);
-  IncompressibleFlow2d flow(mesh, bcs, flow_options(c));
+  IncompressibleFlow2d flow(mesh, bcs, flow_options(c), MPI_COMM_WORLD);
+  // Under mpirun the ranks share the nodes; rank 0 writes every file.
+  const bool root = flow.partition().rank() == 0;
   const Eigen::Vector3d initial = c.section("flow").get_vector("initial_velocity");
   std::fill(flow.u().begin(), flow.u().end(), initial.x());
   std::fill(flow.v().begin(), flow.v().end(), initial.y());
@@ -187,6 +190,9 @@ int run_flow(const RunArgs& a) {
     spdlog::info("grid: {} blocks, {} nodes ({} shared by blocks); Re = {}, dt = {}, {} steps at most", blocks.size(), mesh.nodes(), mesh.shared_nodes(),
                  flow_options(c).reynolds, dt, steps);
   log_patches(mesh, bcs);
+  if (flow.partition().parallel())
+    spdlog::info("MPI: {} ranks, {} to {} nodes each (rank 0: {} owned, {} halo)", flow.partition().size(), mesh.nodes() / flow.partition().size(),
+                 (mesh.nodes() + flow.partition().size() - 1) / flow.partition().size(), flow.partition().owned(), flow.partition().halo_size());
   if (c.has("samples"))  // straight-line samples outside the grid are refused now, not after the run
     for (const config::Section& s : c.list("samples"))
       if (s.has("from")) {
@@ -198,13 +204,14 @@ int run_flow(const RunArgs& a) {
   long first = 1;
   if (!a.restart.empty()) {
     first = restart_from(a.restart, dt, flow) + 1;
-    truncate_history(r.output / "residuals.csv", double(first - 1));
+    if (root) truncate_history(r.output / "residuals.csv", double(first - 1));
     spdlog::info("restarted from {} at step {} (t = {})", a.restart, first - 1, flow.time());
   }
-  std::ofstream history(r.output / "residuals.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
-  if (a.restart.empty()) history << "step,time,velocity_change,divergence,cfl,momentum_iterations,pressure_iterations,correctors\n";
+  std::ofstream history;
+  if (root) history.open(r.output / "residuals.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
+  if (root && a.restart.empty()) history << "step,time,velocity_change,divergence,cfl,momentum_iterations,pressure_iterations,correctors\n";
   PvdSeries series(r.output / "fields.pvd");
-  for (long k = vtk_every; vtk_every > 0 && k < first; k += vtk_every)  // the interrupted run's VTK files
+  for (long k = vtk_every; root && vtk_every > 0 && k < first; k += vtk_every)  // the interrupted run's VTK files
     series.add(static_cast<double>(k) * dt, r.output / "fields" / ("step_" + std::to_string(k) + ".vtm"));
   // Wall forces and point probes, one row per step (appended to on a restart, like the residuals).
   std::ofstream forces_csv, probes_csv;
@@ -217,15 +224,15 @@ int run_flow(const RunArgs& a) {
     walls = force_walls(fs, mesh);
     l_ref = fs.get_real("reference_length");
     moment_centre = fs.get_vector("moment_centre").head<2>();
-    if (!a.restart.empty()) truncate_history(r.output / "forces.csv", double(first - 1));
-    forces_csv.open(r.output / "forces.csv", mode);
-    if (a.restart.empty()) forces_csv << "step,time,fx_pressure,fy_pressure,fx_viscous,fy_viscous,cx,cy,mz,cm\n";
+    if (root && !a.restart.empty()) truncate_history(r.output / "forces.csv", double(first - 1));
+    if (root) forces_csv.open(r.output / "forces.csv", mode);
+    if (root && a.restart.empty()) forces_csv << "step,time,fx_pressure,fy_pressure,fx_viscous,fy_viscous,cx,cy,mz,cm\n";
   }
   std::vector<ProbePoint> probe_points;
   if (c.has("probes"))
     for (const config::Section& pr : c.list("probes")) probe_points.push_back({pr.get_text("name"), pr.get_vector("point")});
   const PointProbes2d probes(blocks, mesh, probe_points, a.case_file);
-  if (!probes.empty()) {
+  if (!probes.empty() && root) {
     if (!a.restart.empty()) truncate_history(r.output / "probes.csv", double(first - 1));
     probes_csv.open(r.output / "probes.csv", mode);
     if (a.restart.empty()) probes.write_header(probes_csv);
@@ -242,11 +249,12 @@ int run_flow(const RunArgs& a) {
         s = flow.step();
       }
       const double cfl = flow.max_cfl();
+      if (c.has("forces") || !probes.empty()) flow.gather_fields();
       char line[256];
       std::snprintf(line, sizeof line, "%ld,%.17g,%.6e,%.6e,%.4g,%d,%d,%d\n", n, s.time, s.velocity_change, s.divergence, cfl, s.momentum_iterations,
                     s.pressure_iterations, s.correctors);
       history << line;
-      if (forces_csv.is_open()) {
+      if (forces_csv.is_open()) {  // rank 0
         const WallForce2d f = wall_force(mesh, flow.u(), flow.v(), flow.p(), flow_options(c).reynolds, walls, moment_centre);
         const Eigen::Vector2d cf = f.total() / (0.5 * l_ref);
         std::snprintf(line, sizeof line, "%ld,%.17g,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e\n", n, s.time, f.pressure.x(), f.pressure.y(),
@@ -263,14 +271,22 @@ int run_flow(const RunArgs& a) {
       }
       if (vtk_every > 0 && n % vtk_every == 0) {
         auto t = r.timers.scope("VTK output");
-        write_fields(r.output / "fields", "step_" + std::to_string(n), blocks, mesh, flow, series);
+        flow.gather_fields();
+        if (root) write_fields(r.output / "fields", "step_" + std::to_string(n), blocks, mesh, flow, series);
       }
+      // A signal stops every rank after the same step (mpirun passes it on, but not at the same instant).
+      int signal = g_signal;
+      if (flow.partition().parallel()) MPI_Allreduce(MPI_IN_PLACE, &signal, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+      if (signal) g_signal = signal;
       if ((a.checkpoint_every > 0 && n % a.checkpoint_every == 0) || g_signal) {
         auto t = r.timers.scope("checkpoint");
-        history.flush();
-        forces_csv.flush();
-        probes_csv.flush();
-        write_checkpoint(checkpoint, n, dt, flow);
+        flow.gather_state();
+        if (root) {
+          history.flush();
+          forces_csv.flush();
+          probes_csv.flush();
+          write_checkpoint(checkpoint, n, dt, flow);
+        }
         last_checkpoint = n;
       }
       if (g_signal) {
@@ -291,6 +307,8 @@ int run_flow(const RunArgs& a) {
     return 1;
   }
   history.close();
+  flow.gather_fields();
+  if (!root) return 0;
   {
     auto t = r.timers.scope("VTK output");
     write_fields(r.output / "fields", "final", blocks, mesh, flow, series);

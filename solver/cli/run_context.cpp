@@ -1,5 +1,6 @@
 #include "solver/cli/run_context.hpp"
 
+#include <mpi.h>
 #include <spdlog/spdlog.h>
 
 #include <fstream>
@@ -23,6 +24,10 @@ RunContext open_run(const std::string& case_file, const std::string& output_over
   if (ec || !std::filesystem::is_directory(r.output))
     throw InputError(r.output.string() + ": cannot create the output folder (" + (ec ? ec.message() : "a file of that name exists") +
                      "); give another with --output or output.directory");
+  int initialised = 0, rank = 0;
+  MPI_Initialized(&initialised);
+  if (initialised) MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank > 0) return r;  // under mpirun, rank 0 keeps the run's log
   r.log = logging::add_run_log(r.output / "towtank.log", logging::parse_level(r.config.section("log").get_text("level")));
   spdlog::info("case '{}' ({}): output in {}", r.config.section("case").get_text("name"), case_file, r.output.string());
   return r;

@@ -22,10 +22,10 @@ struct IncompressibleFlow2d::Momentum {
   std::vector<double> rhs_u, rhs_v;
 };
 
-IncompressibleFlow2d::IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<BoundaryCondition2d> patches, FlowOptions2d options)
+IncompressibleFlow2d::IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<BoundaryCondition2d> patches, FlowOptions2d options, MPI_Comm comm)
     : mesh_(mesh), patches_(std::move(patches)), opt_(options),
-      momentum_solver_("momentum", {HypreSolver::Method::GMRES, options.momentum_tolerance, 200, 0.25}),
-      pressure_solver_("pressure", {HypreSolver::Method::GMRES, options.pressure_tolerance, 500, 0.25}) {
+      momentum_solver_("momentum", {HypreSolver::Method::GMRES, options.momentum_tolerance, 200, 0.25}, comm),
+      pressure_solver_("pressure", {HypreSolver::Method::GMRES, options.pressure_tolerance, 500, 0.25}, comm) {
   if (!(opt_.reynolds > 0) || !(opt_.time_step > 0) || opt_.correctors < 1 || opt_.outer_iterations < 1 || opt_.max_correctors < opt_.correctors)
     throw InputError("flow: Reynolds number and time step must be positive, correctors and outer iterations at least 1, max_correctors at least correctors");
   if (patches_.size() != static_cast<std::size_t>(mesh_.patch_count()))
@@ -42,9 +42,23 @@ IncompressibleFlow2d::IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<B
     const Eigen::Vector2d d = mesh_.point(f.b) - mesh_.point(f.a);
     alpha_.push_back(f.area.squaredNorm() / f.area.dot(d));
   }
-  classify_nodes();
-  apply_velocity_conditions();
   for (std::size_t k = 0; k < n; ++k) gradient_stencils_.push_back(mesh_.gradient_stencil(k));
+  // A row reads its face neighbours and their gradients (two levels of gradient stencils through
+  // the Rhie-Chow coefficients): the halo is two levels deep.
+  std::vector<std::vector<std::size_t>> neighbours(n);
+  for (const DualFace& f : mesh_.faces()) neighbours[f.a].push_back(f.b), neighbours[f.b].push_back(f.a);
+  part_ = std::make_unique<NodePartition>(
+      n, comm,
+      [&](std::size_t k, std::vector<std::size_t>& out) {
+        out.insert(out.end(), neighbours[k].begin(), neighbours[k].end());
+        for (const auto& [m, w] : gradient_stencils_[k]) out.push_back(m);
+      },
+      2);
+  for (std::size_t f = 0; f < mesh_.faces().size(); ++f)
+    if (part_->owns(mesh_.faces()[f].a) || part_->owns(mesh_.faces()[f].b)) local_faces_.push_back(f);
+  for (std::size_t k = 0; k < n; ++k) total_volume_ += mesh_.volume(k);
+  classify_nodes();
+  apply_velocity_conditions(0, n);
   u_old_ = u_prev_ = u_;
   v_old_ = v_prev_ = v_;
 }
@@ -94,8 +108,8 @@ Eigen::Vector2d IncompressibleFlow2d::project(std::size_t k, const Eigen::Vector
   return v - slip_normal_[k] * slip_normal_[k].dot(v);
 }
 
-void IncompressibleFlow2d::apply_velocity_conditions() {
-  for (std::size_t k = 0; k < mesh_.nodes(); ++k) {
+void IncompressibleFlow2d::apply_velocity_conditions(std::size_t first, std::size_t last) {
+  for (std::size_t k = first; k < last; ++k) {
     if (velocity_patch_[k] >= 0) {
       const Eigen::Vector2d w = patches_[static_cast<std::size_t>(velocity_patch_[k])].velocity_of(mesh_.point(k));
       u_[k] = w.x();
@@ -107,7 +121,7 @@ void IncompressibleFlow2d::apply_velocity_conditions() {
     }
   }
   const auto& faces = mesh_.boundary_faces();
-  for (std::size_t e = 0; e < faces.size(); ++e) {
+  for (std::size_t e = mesh_.boundary_start(first); e < mesh_.boundary_start(last); ++e) {
     const BoundaryFace& f = faces[e];
     const BoundaryCondition2d& bc = patches_[static_cast<std::size_t>(f.patch)];
     if (bc.kind == Kind::Slip) flux_b_[e] = 0;
@@ -121,15 +135,17 @@ void IncompressibleFlow2d::apply_velocity_conditions() {
 double IncompressibleFlow2d::face_d(std::size_t a, std::size_t b) const { return 0.5 * (d_[a] + d_[b]); }
 
 IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0, double c1, double c2) {
-  const std::size_t n = mesh_.nodes();
+  const std::size_t n = mesh_.nodes(), first = part_->first(), last = part_->last();
   const double nu = 1.0 / opt_.reynolds, dt = opt_.time_step;
-  const auto grad_u = mesh_.gradient(u_), grad_v = mesh_.gradient(v_);
+  std::vector<Eigen::Vector2d> grad_u, grad_v;
+  mesh_.gradient(u_, part_->near(), grad_u);
+  mesh_.gradient(v_, part_->near(), grad_v);
   Momentum m;
   m.diagonal.assign(n, 0.0);
   m.rhs_u.assign(n, 0.0);
   m.rhs_v.assign(n, 0.0);
   std::vector<std::vector<std::pair<std::size_t, double>>> off(n);
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = first; k < last; ++k) {
     const double v = mesh_.volume(k);
     m.diagonal[k] = v * c0 / dt;
     m.rhs_u[k] = v * (c1 * u_old_[k] + c2 * u_prev_[k]) / dt;
@@ -140,8 +156,9 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
       m.rhs_v[k] += v * s.y();
     }
   }
+  // Both rows of each local face (a row of another rank's node is left unused).
   const auto& faces = mesh_.faces();
-  for (std::size_t f = 0; f < faces.size(); ++f) {
+  for (std::size_t f : local_faces_) {
     const DualFace& face = faces[f];
     const double flux = flux_[f], diff = nu * alpha_[f];
     // Row a (flux leaves a) and row b (flux enters b: outgoing -flux).
@@ -167,10 +184,10 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
     m.rhs_v[face.b] += corr_v - nonorth_v;
   }
   // Boundary faces of nodes whose velocity is solved for (outlets): outflow carries v_P, no viscous flux.
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = first; k < last; ++k)
     if (velocity_patch_[k] < 0) m.diagonal[k] += boundary_outflow(k);
-  m.matrix.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
+  m.matrix.reserve(last - first);
+  for (std::size_t k = first; k < last; ++k) {
     if (velocity_patch_[k] >= 0) {  // a velocity condition: identity row
       m.matrix.add(static_cast<long>(k), 1.0);
       m.matrix.end_row();
@@ -192,43 +209,43 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
 // implicit, so node velocities and face fluxes come from the same pressure operator (lagging
 // any part of it made skewed grids unstable).
 int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
-  const std::size_t n = mesh_.nodes();
+  const std::size_t n = mesh_.nodes(), lo = part_->first(), hi = part_->last();
   const auto& faces = mesh_.faces();
-  std::vector<double> hu(n), hv(n);
+  std::vector<double> hu(n, 0.0), hv(n, 0.0);
   {
-    std::vector<double> off_u(n, 0.0), off_v(n, 0.0);
     const auto& rs = m.matrix.row_start();
-    for (std::size_t k = 0; k < n; ++k) {
-      if (velocity_patch_[k] >= 0) continue;
-      for (std::size_t e = rs[k]; e < rs[k + 1]; ++e) {
-        const auto col = static_cast<std::size_t>(m.matrix.cols()[e]);
-        if (col == k) continue;
-        off_u[k] += m.matrix.values()[e] * u_[col];
-        off_v[k] += m.matrix.values()[e] * v_[col];
-      }
-    }
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = lo; k < hi; ++k) {
       d_[k] = mesh_.volume(k) / m.diagonal[k];
       if (velocity_patch_[k] >= 0) {
         hu[k] = u_[k], hv[k] = v_[k];
         continue;
       }
-      const Eigen::Vector2d h = project(k, Eigen::Vector2d(m.rhs_u[k] - off_u[k], m.rhs_v[k] - off_v[k]) / m.diagonal[k]);
+      double off_u = 0, off_v = 0;
+      for (std::size_t e = rs[k - lo]; e < rs[k - lo + 1]; ++e) {
+        const auto col = static_cast<std::size_t>(m.matrix.cols()[e]);
+        if (col == k) continue;
+        off_u += m.matrix.values()[e] * u_[col];
+        off_v += m.matrix.values()[e] * v_[col];
+      }
+      const Eigen::Vector2d h = project(k, Eigen::Vector2d(m.rhs_u[k] - off_u, m.rhs_v[k] - off_v) / m.diagonal[k]);
       hu[k] = h.x();
       hv[k] = h.y();
     }
   }
+  part_->exchange({&hu, &hv});
+  if (first) part_->exchange({&d_});
   const auto& grad = gradient_stencils_;
   // F_f = predicted_f + sum_m c_f(m) p_m. The coefficients depend on D, fixed within a step:
   // the correctors after the first reuse them, the matrix and its AMG hierarchy.
-  std::vector<double> predicted(faces.size());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
+  std::vector<double> predicted(faces.size(), 0.0);
+  for (std::size_t f : local_faces_) {
     const DualFace& face = faces[f];
     predicted[f] = face.area.dot(Eigen::Vector2d(0.5 * (hu[face.a] + hu[face.b]), 0.5 * (hv[face.a] + hv[face.b])));
   }
   auto& c = face_coefficients_;
   if (first) c.assign(faces.size(), {});
-  for (std::size_t f = 0; f < faces.size() && first; ++f) {
+  for (std::size_t f : local_faces_) {
+    if (!first) break;
     const DualFace& face = faces[f];
     const double df = face_d(face.a, face.b);
     const Eigen::Vector2d d = mesh_.point(face.b) - mesh_.point(face.a);
@@ -244,30 +261,33 @@ int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
   }
   // Row k: -sum_f sign sum_m c_f(m) p_m = sum_f sign predicted_f + sum_b F_b (sign +1 out of k).
   std::vector<double> rhs(n, 0.0);
-  for (std::size_t f = 0; f < faces.size(); ++f) {
+  for (std::size_t f : local_faces_) {
     rhs[faces[f].a] += predicted[f];
     rhs[faces[f].b] -= predicted[f];
   }
   std::vector<std::vector<std::pair<std::size_t, double>>> row(first ? n : 0);
-  for (std::size_t f = 0; f < faces.size() && first; ++f)
+  for (std::size_t f : local_faces_) {
+    if (!first) break;
     for (const auto& [node, coeff] : c[f]) {
-      row[faces[f].a].push_back({node, -coeff});
-      row[faces[f].b].push_back({node, coeff});
+      if (part_->owns(faces[f].a)) row[faces[f].a].push_back({node, -coeff});
+      if (part_->owns(faces[f].b)) row[faces[f].b].push_back({node, coeff});
     }
-  for (std::size_t k = 0; k < n; ++k) rhs[k] += boundary_outflow(k);
+  }
+  for (std::size_t k = lo; k < hi; ++k) rhs[k] += boundary_outflow(k);
   if (closed_) {
     // A closed domain's boundary fluxes must sum to zero for the pressure equation to have a
     // solution; discretised boundary velocities leave an O(h^2) remainder, spread by volume.
-    double imbalance = 0, volume = 0;
-    for (std::size_t k = 0; k < n; ++k) imbalance += boundary_outflow(k), volume += mesh_.volume(k);
-    for (std::size_t k = 0; k < n; ++k) rhs[k] -= imbalance * mesh_.volume(k) / volume;
+    double imbalance = 0;
+    for (std::size_t k = lo; k < hi; ++k) imbalance += boundary_outflow(k);
+    imbalance = part_->sum(imbalance);
+    for (std::size_t k = lo; k < hi; ++k) rhs[k] -= imbalance * mesh_.volume(k) / total_volume_;
   }
   SparseMatrix& a = pressure_matrix_;
   if (first) {
     a.clear();
-    a.reserve(n, 25);
+    a.reserve(hi - lo, 25);
     fixed_coupling_.assign(n, {});
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = lo; k < hi; ++k) {
       if (pressure_fixed_[k]) {
         a.add(static_cast<long>(k), 1.0);
         a.end_row();
@@ -280,24 +300,37 @@ int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
       a.end_row();
     }
   }
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = lo; k < hi; ++k) {
     if (pressure_fixed_[k]) rhs[k] = p_[k];
     for (const auto& [col, coeff] : fixed_coupling_[k]) rhs[k] -= coeff * p_[col];
   }
-  const LinearSolveReport r = solve(pressure_solver_, a, rhs, p_, first, "pressure");
-  for (std::size_t f = 0; f < faces.size(); ++f) {
+  std::vector<double> p_own = owned_part(p_);
+  const LinearSolveReport r = solve(pressure_solver_, a, owned_part(rhs), p_own, first, "pressure");
+  set_owned_part(p_, p_own);
+  part_->exchange({&p_});
+  for (std::size_t f : local_faces_) {
     flux_[f] = predicted[f];
     for (const auto& [node, coeff] : c[f]) flux_[f] += coeff * p_[node];
   }
-  const auto grad_new = mesh_.gradient(p_);
-  for (std::size_t k = 0; k < n; ++k)
+  std::vector<Eigen::Vector2d> grad_new;
+  mesh_.gradient(p_, part_->near(), grad_new);
+  for (std::size_t k = lo; k < hi; ++k)
     if (velocity_patch_[k] < 0) {
       const Eigen::Vector2d w = Eigen::Vector2d(hu[k], hv[k]) - d_[k] * project(k, grad_new[k]);
       u_[k] = w.x();
       v_[k] = w.y();
     }
-  apply_velocity_conditions();
+  apply_velocity_conditions(lo, hi);
+  part_->exchange({&u_, &v_});
   return r.iterations;
+}
+
+std::vector<double> IncompressibleFlow2d::owned_part(const std::vector<double>& full) const {
+  return {full.begin() + static_cast<long>(part_->first()), full.begin() + static_cast<long>(part_->last())};
+}
+
+void IncompressibleFlow2d::set_owned_part(std::vector<double>& full, const std::vector<double>& local) const {
+  std::copy(local.begin(), local.end(), full.begin() + static_cast<long>(part_->first()));
 }
 
 double IncompressibleFlow2d::boundary_outflow(std::size_t k) const {
@@ -308,13 +341,27 @@ double IncompressibleFlow2d::boundary_outflow(std::size_t k) const {
 
 double IncompressibleFlow2d::max_cfl() const {
   std::vector<double> out(mesh_.nodes(), 0.0);
-  for (std::size_t f = 0; f < flux_.size(); ++f) {
+  for (std::size_t f : local_faces_) {
     out[mesh_.faces()[f].a] += std::max(flux_[f], 0.0);
     out[mesh_.faces()[f].b] += std::max(-flux_[f], 0.0);
   }
   double cfl = 0;
-  for (std::size_t k = 0; k < out.size(); ++k) cfl = std::max(cfl, opt_.time_step * out[k] / mesh_.volume(k));
-  return cfl;
+  for (std::size_t k = part_->first(); k < part_->last(); ++k) cfl = std::max(cfl, opt_.time_step * out[k] / mesh_.volume(k));
+  return part_->max(cfl);
+}
+
+std::pair<std::size_t, double> IncompressibleFlow2d::first_bad(const std::vector<double>& values, std::size_t offset) const {
+  unsigned long long bad = mesh_.nodes();
+  for (std::size_t k = part_->first(); k < part_->last() && bad == mesh_.nodes(); ++k) {
+    const double x = values[k - offset];
+    if (!std::isfinite(x) || std::abs(x) > 1e10) bad = k;
+  }
+  double value = bad < mesh_.nodes() ? values[bad - offset] : 0.0;
+  if (part_->parallel()) {
+    MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_UNSIGNED_LONG_LONG, MPI_MIN, part_->comm());
+    if (bad < mesh_.nodes()) MPI_Bcast(&value, 1, MPI_DOUBLE, part_->owner(bad), part_->comm());
+  }
+  return {static_cast<std::size_t>(bad), value};
 }
 
 std::string IncompressibleFlow2d::where(std::size_t k) const {
@@ -324,12 +371,12 @@ std::string IncompressibleFlow2d::where(std::size_t k) const {
 LinearSolveReport IncompressibleFlow2d::solve(HypreSolver& solver, const SparseMatrix& a, const std::vector<double>& b, std::vector<double>& x,
                                               bool changed, const char* equation) {
   const std::string when = "step " + std::to_string(steps_ + 1) + " (t = " + std::to_string(time_ + opt_.time_step) + ")";
-  for (std::size_t k = 0; k < b.size(); ++k)
-    if (!std::isfinite(b[k]))
-      throw DivergenceError("the flow diverged at " + when + ": the " + equation + " equation's right-hand side is " + std::to_string(b[k]) +
-                            " at " + where(k) + ". Reduce the time step (CFL), or check the boundary conditions there.");
+  const auto [bad, value] = first_bad(b, part_->first());
+  if (bad < mesh_.nodes())
+    throw DivergenceError("the flow diverged at " + when + ": the " + equation + " equation's right-hand side is " + std::to_string(value) + " at " +
+                          where(bad) + ". Reduce the time step (CFL), or check the boundary conditions there.");
   try {
-    return solver.solve(a, b, x, changed);
+    return solver.solve(a, b, x, changed, static_cast<long>(part_->first()));
   } catch (const std::runtime_error& e) {
     throw DivergenceError("the flow diverged at " + when + ": the " + equation + " solve failed (" + e.what() +
                           "). Reduce the time step (CFL), or check the boundary conditions.");
@@ -338,18 +385,19 @@ LinearSolveReport IncompressibleFlow2d::solve(HypreSolver& solver, const SparseM
 
 void IncompressibleFlow2d::check_finite(int outer) const {
   const std::pair<const char*, const std::vector<double>*> fields[] = {{"u", &u_}, {"v", &v_}, {"p", &p_}};
-  for (const auto& [name, values] : fields)
-    for (std::size_t k = 0; k < values->size(); ++k)
-      if (!std::isfinite((*values)[k]) || std::abs((*values)[k]) > 1e10) {
-        throw DivergenceError("the flow diverged at step " + std::to_string(steps_ + 1) + " (t = " + std::to_string(time_ + opt_.time_step) +
-                              (outer < 0 ? ", before it" : ", outer iteration " + std::to_string(outer + 1)) + "): " + name + " = " +
-                              std::to_string((*values)[k]) + " at " + where(k) + ". Reduce the time step (CFL), or check the boundary conditions there.");
-      }
+  for (const auto& [name, values] : fields) {
+    const auto [bad, value] = first_bad(*values, 0);
+    if (bad < mesh_.nodes())
+      throw DivergenceError("the flow diverged at step " + std::to_string(steps_ + 1) + " (t = " + std::to_string(time_ + opt_.time_step) +
+                            (outer < 0 ? ", before it" : ", outer iteration " + std::to_string(outer + 1)) + "): " + name + " = " +
+                            std::to_string(value) + " at " + where(bad) + ". Reduce the time step (CFL), or check the boundary conditions there.");
+  }
 }
 
 StepReport2d IncompressibleFlow2d::step() {
-  if (steps_ == 0) {  // the face fluxes of the initial field
-    apply_velocity_conditions();
+  const std::size_t n = mesh_.nodes(), lo = part_->first(), hi = part_->last();
+  if (steps_ == 0) {  // the face fluxes of the initial field (the same on every rank)
+    apply_velocity_conditions(0, n);
     for (std::size_t f = 0; f < mesh_.faces().size(); ++f) {
       const DualFace& face = mesh_.faces()[f];
       flux_[f] = face.area.dot(Eigen::Vector2d(0.5 * (u_[face.a] + u_[face.b]), 0.5 * (v_[face.a] + v_[face.b])));
@@ -365,34 +413,39 @@ StepReport2d IncompressibleFlow2d::step() {
   for (int outer = 0; outer < opt_.outer_iterations; ++outer) {
     Momentum m = assemble_momentum(c0, c1, c2);
     // Predictor: momentum with the current pressure gradient.
-    const auto grad_p = mesh_.gradient(p_);
-    std::vector<double> bu = m.rhs_u, bv = m.rhs_v;
-    for (std::size_t k = 0; k < mesh_.nodes(); ++k) {
+    std::vector<Eigen::Vector2d> grad_p;
+    mesh_.gradient(p_, part_->near(), grad_p);
+    std::vector<double> bu(hi - lo), bv(hi - lo);
+    for (std::size_t k = lo; k < hi; ++k) {
       if (velocity_patch_[k] >= 0) {
-        bu[k] = u_[k], bv[k] = v_[k];
+        bu[k - lo] = u_[k], bv[k - lo] = v_[k];
         continue;
       }
-      bu[k] -= mesh_.volume(k) * grad_p[k].x();
-      bv[k] -= mesh_.volume(k) * grad_p[k].y();
+      bu[k - lo] = m.rhs_u[k] - mesh_.volume(k) * grad_p[k].x();
+      bv[k - lo] = m.rhs_v[k] - mesh_.volume(k) * grad_p[k].y();
     }
-    report.momentum_iterations += solve(momentum_solver_, m.matrix, bu, u_, true, "u-momentum").iterations;
-    report.momentum_iterations += solve(momentum_solver_, m.matrix, bv, v_, false, "v-momentum").iterations;
+    std::vector<double> u_own = owned_part(u_), v_own = owned_part(v_);
+    report.momentum_iterations += solve(momentum_solver_, m.matrix, bu, u_own, true, "u-momentum").iterations;
+    report.momentum_iterations += solve(momentum_solver_, m.matrix, bv, v_own, false, "v-momentum").iterations;
+    set_owned_part(u_, u_own);
+    set_owned_part(v_, v_own);
+    part_->exchange({&u_, &v_});
     // PISO correctors: at least `correctors`, then more until a corrector changes the velocity by
     // less than corrector_tolerance of its largest value (at most max_correctors). Two were too
     // few where cells are viscous-dominated (fine near-wall cells at large time steps): the
     // velocity the correctors leave then does not satisfy momentum, and a spurious near-wall
     // mode grew from step to step (docs/flow-solver.md).
     for (int c = 0; c < opt_.max_correctors; ++c) {
-      const std::vector<double> u_before = u_, v_before = v_;
+      const std::vector<double> u_before = owned_part(u_), v_before = owned_part(v_);
       report.pressure_iterations += correct_pressure(m, c == 0);
       ++report.correctors;
       if (c + 1 < opt_.correctors) continue;
       double change = 0, size = 0;
-      for (std::size_t k = 0; k < mesh_.nodes(); ++k) {
-        change = std::max(change, std::hypot(u_[k] - u_before[k], v_[k] - v_before[k]));
+      for (std::size_t k = lo; k < hi; ++k) {
+        change = std::max(change, std::hypot(u_[k] - u_before[k - lo], v_[k] - v_before[k - lo]));
         size = std::max(size, std::hypot(u_[k], v_[k]));
       }
-      if (change <= opt_.corrector_tolerance * size) break;
+      if (part_->max(change) <= opt_.corrector_tolerance * part_->max(size)) break;
     }
     check_finite(outer);
   }
@@ -403,23 +456,36 @@ StepReport2d IncompressibleFlow2d::step() {
   ++steps_;
   time_ += opt_.time_step;
   report.time = time_;
-  for (std::size_t k = 0; k < mesh_.nodes(); ++k)
-    report.velocity_change = std::max(report.velocity_change, std::hypot(u_[k] - u_n[k], v_[k] - v_n[k]) / opt_.time_step);
+  double change = 0;
+  for (std::size_t k = lo; k < hi; ++k) change = std::max(change, std::hypot(u_[k] - u_n[k], v_[k] - v_n[k]) / opt_.time_step);
+  report.velocity_change = part_->max(change);
   // Continuity residual of the nodes whose pressure is solved for.
-  std::vector<double> balance(mesh_.nodes(), 0.0);
-  for (std::size_t f = 0; f < mesh_.faces().size(); ++f) {
+  std::vector<double> balance(n, 0.0);
+  for (std::size_t f : local_faces_) {
     balance[mesh_.faces()[f].a] += flux_[f];
     balance[mesh_.faces()[f].b] -= flux_[f];
   }
-  for (std::size_t k = 0; k < mesh_.nodes(); ++k) balance[k] += boundary_outflow(k);
-  for (std::size_t k = 0; k < mesh_.nodes(); ++k)
-    if (!pressure_fixed_[k]) report.divergence = std::max(report.divergence, std::abs(balance[k]) / mesh_.volume(k));
+  double divergence = 0;
+  for (std::size_t k = lo; k < hi; ++k)
+    if (!pressure_fixed_[k]) divergence = std::max(divergence, std::abs(balance[k] + boundary_outflow(k)) / mesh_.volume(k));
+  report.divergence = part_->max(divergence);
   return report;
 }
 
 }  // namespace towtank
 
 namespace towtank {
+
+void IncompressibleFlow2d::gather_fields() {
+  for (std::vector<double>* f : {&u_, &v_, &p_}) part_->gather(*f);
+}
+
+void IncompressibleFlow2d::gather_state() {
+  gather_fields();
+  for (std::vector<double>* f : {&u_old_, &v_old_, &u_prev_, &v_prev_}) part_->gather(*f);
+  part_->gather(flux_, [&](std::size_t f) { return mesh_.faces()[f].a; });
+  part_->gather(flux_b_, [&](std::size_t e) { return mesh_.boundary_faces()[e].node; });
+}
 
 void IncompressibleFlow2d::save(CheckpointWriter& w, const std::string& group) const {
   w.write(group + "/time", std::vector<double>{time_});

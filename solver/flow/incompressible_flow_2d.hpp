@@ -14,6 +14,10 @@
 // decouple odd/even; the pressure equation sum_f D_f alpha_f (p_P - p_N) = ... is symmetric
 // positive definite and solved with hypre (PCG + BoomerAMG), momentum with GMRES + BoomerAMG
 // (BiCGSTAB breaks down when its initial guess already solves the system, as in a steady state).
+// MPI: the nodes are split over the communicator's ranks (parallel/node_partition.hpp); each rank
+// assembles and solves the rows of its nodes, hypre's matrices span the ranks, and the halo is
+// exchanged after every update. Every rank holds the whole mesh.
+#include <memory>
 #include <array>
 #include <functional>
 #include <stdexcept>
@@ -23,6 +27,7 @@
 #include "shared/hdf5_checkpoint.hpp"
 #include "solver/linear/hypre_solver.hpp"
 #include "solver/mesh/dual_mesh_2d.hpp"
+#include "solver/parallel/node_partition.hpp"
 
 namespace towtank {
 
@@ -104,7 +109,8 @@ class IncompressibleFlow2d {
  public:
   // One condition per patch of the mesh (mesh.patch_count(): imin, imax, jmin, jmax of each block;
   // those of interfaces and seams are not used).
-  IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<BoundaryCondition2d> patches, FlowOptions2d options);
+  // `comm`: the ranks that share the mesh's nodes (MPI_COMM_SELF: all of them on this one).
+  IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<BoundaryCondition2d> patches, FlowOptions2d options, MPI_Comm comm = MPI_COMM_SELF);
 
   // A body force per unit volume, S of Eq. (1) (propeller, manufactured solutions).
   void set_source(std::function<Eigen::Vector2d(const Eigen::Vector2d&, double)> source) { source_ = std::move(source); }
@@ -113,35 +119,52 @@ class IncompressibleFlow2d {
   double time() const { return time_; }
   int steps_done() const { return steps_; }
 
+  const NodePartition& partition() const { return *part_; }
+  // Collective: every rank's u, v, p hold every node's values (for output, forces, probes); on
+  // one rank they always do.
+  void gather_fields();
+  // Collective: the same for the whole state save() writes.
+  void gather_state();
+
   // The whole state a step starts from (time, step count, v^n, v^(n-1), p, face fluxes), under
   // `group` of a checkpoint; a restored solver continues bit for bit as the saved one would.
   // restore() throws InputError naming the file when the checkpoint is of another grid.
+  // In parallel, gather_state() first; every rank may restore from the same file.
   void save(CheckpointWriter& w, const std::string& group) const;
   void restore(const CheckpointReader& r, const std::string& group, const std::string& file);
   const std::vector<double>& u() const { return u_; }
   const std::vector<double>& v() const { return v_; }
   const std::vector<double>& p() const { return p_; }
   std::vector<double>& u() { return u_; }
-  // max over nodes of dt * (outflow through the dual cell) / volume
+  // max over nodes of dt * (outflow through the dual cell) / volume (collective)
   double max_cfl() const;
   std::vector<double>& v() { return v_; }
 
  private:
   struct Momentum;  // the assembled momentum rows of one outer iteration
   void classify_nodes();
-  void apply_velocity_conditions();
+  void apply_velocity_conditions(std::size_t first, std::size_t last);  // nodes [first, last) and their boundary faces
   Momentum assemble_momentum(double c0, double c1, double c2);
   int correct_pressure(const Momentum& m, bool first);
   double face_d(std::size_t a, std::size_t b) const;
   double boundary_outflow(std::size_t node) const;  // sum of the node's boundary-face fluxes
   bool boundary_face_given(const BoundaryFace& e) const;  // its flux given by a velocity condition
   Eigen::Vector2d project(std::size_t node, const Eigen::Vector2d& v) const;  // slip nodes: without the normal part
-  void check_finite(int outer) const;  // outer < 0: the state a step starts from
+  void check_finite(int outer) const;  // outer < 0: the state a step starts from (collective)
+  // The first node over all ranks (owned ones only) where `bad` holds, and its value there:
+  // nodes() when none (collective).
+  std::pair<std::size_t, double> first_bad(const std::vector<double>& values, std::size_t offset) const;
+  // Owned rows' values as hypre's local vector, and back.
+  std::vector<double> owned_part(const std::vector<double>& full) const;
+  void set_owned_part(std::vector<double>& full, const std::vector<double>& local) const;
   std::string where(std::size_t node) const;
   LinearSolveReport solve(HypreSolver& solver, const SparseMatrix& a, const std::vector<double>& b, std::vector<double>& x, bool changed,
                           const char* equation);
 
   const DualMesh2d& mesh_;
+  std::unique_ptr<NodePartition> part_;
+  std::vector<std::size_t> local_faces_;  // faces with an owned end (their fluxes are this rank's to compute)
+  double total_volume_ = 0;
   std::vector<BoundaryCondition2d> patches_;
   FlowOptions2d opt_;
   double time_ = 0;

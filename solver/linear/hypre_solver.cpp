@@ -30,19 +30,6 @@ HYPRE_IJVector make_vector(MPI_Comm comm, long first, const std::vector<double>&
   return v;
 }
 
-double norm(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x * x;
-  return std::sqrt(s);
-}
-
-double residual_norm(const SparseMatrix& a, const std::vector<double>& b, const std::vector<double>& x) {
-  const std::vector<double> ax = a.multiply(x);
-  double s = 0;
-  for (std::size_t r = 0; r < b.size(); ++r) s += (b[r] - ax[r]) * (b[r] - ax[r]);
-  return std::sqrt(s);
-}
-
 // hypre's ParCSR Krylov methods share one shape of API: one table per method.
 struct KrylovApi {
   const char* name;
@@ -102,20 +89,13 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
     throw std::invalid_argument("HypreSolver '" + name_ + "': matrix, right-hand side and solution sizes differ");
   const auto lo = static_cast<HYPRE_BigInt>(first_row), hi = static_cast<HYPRE_BigInt>(first_row + static_cast<long>(a.rows()) - 1);
   HYPRE_ClearAllErrors();  // hypre's error flag is global and sticky
-  // A zero right-hand side has the zero solution (and no relative residual to converge).
-  if (std::all_of(b.begin(), b.end(), [](double v) { return v == 0.0; })) {
+  // A zero right-hand side (on every rank) has the zero solution, and no relative residual to converge.
+  int nonzero = std::any_of(b.begin(), b.end(), [](double v) { return v != 0.0; }) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &nonzero, 1, MPI_INT, MPI_MAX, comm_);
+  if (!nonzero) {
     std::fill(x.begin(), x.end(), 0.0);
     if (matrix_changed) destroy_solver(), destroy_matrix();
     return {0, 0.0, true};
-  }
-  // An initial guess that already solves the system (a steady state) needs no iteration, and
-  // some Krylov methods break down on it.
-  // A new matrix that needs no iteration still replaces the stored one: a later call that reuses
-  // "the matrix" must not find the previous one.
-  const double b_norm = norm(b), r0 = residual_norm(a, b, x);
-  if (r0 <= options_.tolerance * b_norm) {
-    if (matrix_changed) destroy_solver(), destroy_matrix();
-    return {0, b_norm > 0 ? r0 / b_norm : 0.0, true};
   }
   if (matrix_changed || !matrix_ || rows_ != a.rows()) {
     destroy_solver();
@@ -135,10 +115,25 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
   }
   HYPRE_ParCSRMatrix parcsr;
   HYPRE_IJMatrixGetObject(matrix_, reinterpret_cast<void**>(&parcsr));
-  HYPRE_IJVector bv = make_vector(comm_, first_row, b), xv = make_vector(comm_, first_row, x);
-  HYPRE_ParVector bp, xp;
+  HYPRE_IJVector bv = make_vector(comm_, first_row, b), xv = make_vector(comm_, first_row, x), rv = make_vector(comm_, first_row, b);
+  HYPRE_ParVector bp, xp, rp;
   HYPRE_IJVectorGetObject(bv, reinterpret_cast<void**>(&bp));
   HYPRE_IJVectorGetObject(xv, reinterpret_cast<void**>(&xp));
+  HYPRE_IJVectorGetObject(rv, reinterpret_cast<void**>(&rp));
+  // An initial guess that already solves the system (a steady state) needs no iteration, and
+  // some Krylov methods break down on it. The matrix is kept: a later call that reuses it sets
+  // up its solver then.
+  HYPRE_Real b_dot = 0, r_dot = 0;
+  HYPRE_ParCSRMatrixMatvec(-1.0, parcsr, xp, 1.0, rp);  // r = b - A x
+  HYPRE_ParVectorInnerProd(bp, bp, &b_dot);
+  HYPRE_ParVectorInnerProd(rp, rp, &r_dot);
+  HYPRE_IJVectorDestroy(rv);
+  const double b_norm = std::sqrt(b_dot), r0 = std::sqrt(r_dot);
+  if (r0 <= options_.tolerance * b_norm) {
+    HYPRE_IJVectorDestroy(bv);
+    HYPRE_IJVectorDestroy(xv);
+    return {0, r0 / b_norm, true};
+  }
 
   LinearSolveReport report;
   HYPRE_Int iterations = 0;

@@ -352,6 +352,15 @@ std::vector<Eigen::Vector2d> DualMesh2d::gradient(const std::vector<double>& phi
   return g;
 }
 
+void DualMesh2d::gradient(const std::vector<double>& phi, const std::vector<std::size_t>& at, std::vector<Eigen::Vector2d>& out) const {
+  out.resize(nodes());
+  for (std::size_t n : at) {
+    Eigen::Vector2d s = Eigen::Vector2d::Zero();
+    for (std::size_t e = grad_start_[n]; e < grad_start_[n + 1]; ++e) s += grad_weight_[e] * phi[grad_col_[e]];
+    out[n] = s;
+  }
+}
+
 const std::vector<std::pair<std::size_t, Eigen::Vector2d>>& DualMesh2d::wall_gradient_stencil(std::size_t n) const {
   const auto it = wall_stencils_.find(n);
   if (it == wall_stencils_.end()) throw std::logic_error(describe(n) + " is not on the domain's boundary");

@@ -90,6 +90,8 @@ class DualMesh2d {
 
   // Gradient at every node of a nodal field (exact for linear fields).
   std::vector<Eigen::Vector2d> gradient(const std::vector<double>& phi) const;
+  // The same at the nodes `at` only (into a full-length `out`).
+  void gradient(const std::vector<double>& phi, const std::vector<std::size_t>& at, std::vector<Eigen::Vector2d>& out) const;
   // The same gradient at one node as weights: grad(phi)_n = sum_m w_m phi_m.
   std::vector<std::pair<std::size_t, Eigen::Vector2d>> gradient_stencil(std::size_t n) const;
   // The gradient at a boundary node with three-point one-sided differences across the block's

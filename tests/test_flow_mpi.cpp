@@ -1,0 +1,71 @@
+// The flow solver split over MPI ranks gives the one-rank answer: each rank runs the case alone
+// (MPI_COMM_SELF) and then together with the others (MPI_COMM_WORLD), on the five-block DFG
+// channel at Re = 100 with the cylinder shedding-start transient, whose node split cuts through
+// blocks and interfaces. Tagged [mpi] and hidden: ctest runs it under mpirun with two ranks
+// (tests/CMakeLists.txt); on one rank it compares a run with itself.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "shared/config_schema.hpp"
+#include "shared/grid_generators/grid_generators.hpp"
+#include "solver/flow/incompressible_flow_2d.hpp"
+#include "solver/flow/wall_forces.hpp"
+
+using namespace towtank;
+
+namespace {
+
+struct Forces {
+  Eigen::Vector2d pressure, viscous;
+  double moment;
+};
+
+std::vector<BoundaryCondition2d> dfg_conditions(const DualMesh2d& mesh) {
+  std::vector<BoundaryCondition2d> bc(static_cast<std::size_t>(mesh.patch_count()), BoundaryCondition2d::wall());
+  const auto [lo, hi] = mesh.patch_ends(DualMesh2d::patch(1, Side::IMin));  // dfg_left.imin
+  bc[static_cast<std::size_t>(DualMesh2d::patch(1, Side::IMin))] = BoundaryCondition2d::inlet([lo = lo, hi = hi](const Eigen::Vector2d& x) {
+    const double s = (x - lo).norm() / (hi - lo).norm();
+    return Eigen::Vector2d(4 * 1.5 * s * (1 - s), 0);
+  });
+  bc[static_cast<std::size_t>(DualMesh2d::patch(4, Side::IMax))] = BoundaryCondition2d::outlet();  // dfg_right.imax
+  return bc;
+}
+
+// Forces on the cylinder (dfg_ogrid.imin) after `steps` steps on the ranks of `comm`.
+Forces run(const DualMesh2d& mesh, MPI_Comm comm, int steps) {
+  FlowOptions2d o;
+  o.reynolds = 100;
+  o.time_step = 0.02;
+  o.momentum_tolerance = o.pressure_tolerance = 1e-12;
+  IncompressibleFlow2d flow(mesh, dfg_conditions(mesh), o, comm);
+  for (int s = 0; s < steps; ++s) flow.step();
+  flow.gather_fields();
+  std::vector<bool> walls(static_cast<std::size_t>(mesh.patch_count()), false);
+  walls[static_cast<std::size_t>(DualMesh2d::patch(0, Side::IMin))] = true;
+  const WallForce2d f = wall_force(mesh, flow.u(), flow.v(), flow.p(), o.reynolds, walls, Eigen::Vector2d(2, 2));
+  return {f.pressure, f.viscous, f.moment()};
+}
+
+double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+}  // namespace
+
+TEST_CASE("two ranks give the one-rank wall forces after 100 steps to 1e-9", "[.][mpi]") {
+  const config::Section s =
+      config::check("kind: dfg_channel\nquarter: 12\nradial: 9\nwall_spacing: 0.03\nwake: 25\n", "test.yaml", generate_section_spec(), ".");
+  const DualMesh2d mesh(generate_grid(s, "dfg"));
+  const Forces alone = run(mesh, MPI_COMM_SELF, 100);
+  const Forces together = run(mesh, MPI_COMM_WORLD, 100);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  INFO("ranks " << ranks << ", nodes " << mesh.nodes() << ": pressure force (" << together.pressure.x() << ", " << together.pressure.y()
+                << ") vs (" << alone.pressure.x() << ", " << alone.pressure.y() << "), viscous x " << together.viscous.x() << " vs "
+                << alone.viscous.x() << ", moment " << together.moment << " vs " << alone.moment);
+  // Force vectors relative to their size: the lift is 1e-4 of the drag here, and its last digits
+  // are the linear solvers' (tolerance 1e-12), not the partition's.
+  CHECK((together.pressure - alone.pressure).norm() / alone.pressure.norm() < 1e-9);
+  CHECK((together.viscous - alone.viscous).norm() / alone.viscous.norm() < 1e-9);
+  CHECK(relative(together.moment, alone.moment) < 1e-9);
+  CHECK(std::abs(alone.pressure.y()) > 1e-5);  // the lift is not zero: the comparison is not of noise
+}
