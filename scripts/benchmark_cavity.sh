@@ -8,6 +8,9 @@
 #                                               package, installed if missing) on the same cavity:
 #                                               the same cells per side (default 128 256), the same
 #                                               time step (CFL 1: dt = 1 / cells) and 50 steps from rest
+#   scripts/benchmark_cavity.sh --ranks [points]
+#                                               the 2-rank speed-up (mpirun -np 2) on one cavity,
+#                                               default 709 x 709 = 502,681 points, 10 steps at dt 0.01
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
@@ -30,7 +33,11 @@ boundaries:
 time: {step: $dt, end: $end}
 solver: {progress_every: 1000}
 YAML
-  "$towtank" run "$work/c$n.yaml" --output "$work/o$n" >/dev/null
+  if [ "${RANKS:-1}" -gt 1 ]; then
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np "$RANKS" "$towtank" run "$work/c$n.yaml" --output "$work/o$n" >/dev/null
+  else
+    "$towtank" run "$work/c$n.yaml" --output "$work/o$n" >/dev/null
+  fi
   # The table of where the time went (in the run log): "flow step  <calls>  <seconds> ...".
   local calls secs
   read -r calls secs < <(awk '$1 == "flow" && $2 == "step" {print $3, $4; exit}' "$work/o$n/towtank.log")
@@ -125,6 +132,16 @@ if [ "${1:-}" = --openfoam ]; then
     read -r ft fp < <(icofoam_cavity "$n" "$dt" "$steps")
     printf '%-8s %-10s %26s %26s %20s %20s %10s\n' "${n}^2" "$dt" "$tt" "$ft" "$tp" "$fp" "$(awk -v a="$tt" -v b="$ft" 'BEGIN { printf "%.2f", a / b }')"
   done
+  exit 0
+fi
+
+if [ "${1:-}" = --ranks ]; then
+  n=${2:-709}
+  printf '%-10s %6s %22s %26s %10s\n' points ranks "us per point per step" "pressure iterations/solve" speed-up
+  read -r t1 p1 < <(RANKS=1 towtank_cavity "$n" 0.01 0.1)
+  printf '%-10s %6s %22s %26s %10s\n' "${n}^2" 1 "$t1" "$p1" 1
+  read -r t2 p2 < <(RANKS=2 towtank_cavity "$n" 0.01 0.1)
+  printf '%-10s %6s %22s %26s %10s\n' "${n}^2" 2 "$t2" "$p2" "$(awk -v a="$t1" -v b="$t2" 'BEGIN { printf "%.2f", a / b }')"
   exit 0
 fi
 

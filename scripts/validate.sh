@@ -5,7 +5,8 @@
 #   scripts/validate.sh cavity        lid-driven cavity, Re 100, 400, 1000 on 129 x 129 vs Ghia et al. (1982)
 #   scripts/validate.sh dfg_2d1       DFG 2D-1 (Re 20, steady) on three five-block grids vs Schaefer & Turek (1996)
 #   scripts/validate.sh dfg_2d2       DFG 2D-2 (Re 100, periodic) on three five-block grids
-#   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009)
+#   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
+#                                     far field at 20 D as their domain (RADIUS=50: at 50 D)
 #   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding)
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
 set -euo pipefail
@@ -134,14 +135,18 @@ GP
 }
 
 cylinder() {
-  local out=validation/cylinder_re40
+  # Wu & Shu's domain is a 40 D square (cylinder 16 D from the inlet, 20 D from the sides): the
+  # O-grid's far field at 20 D matches it; RADIUS=50 gives the domain-size sensitivity (C_D 2 %
+  # lower at 50 D: docs/validation.md). The radial point counts keep the wall stretching alike.
+  local radius=${RADIUS:-20} out=validation/cylinder_re40 n=(43 85 169)
+  [ "$radius" = 20 ] || out=validation/cylinder_re40_r$radius n=(49 97 193)
   STEPS="0.1 0.1 0.05" three_grids cases/cylinder_re40/case.yaml "$out" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: 50, ni: 49, nj: 65, nk: 1, wall_spacing: 0.02" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: 50, ni: 97, nj: 129, nk: 1, wall_spacing: 0.01" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: 50, ni: 193, nj: 257, nk: 1, wall_spacing: 0.005"
+    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[0]}, nj: 65, nk: 1, wall_spacing: 0.02" \
+    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[1]}, nj: 129, nk: 1, wall_spacing: 0.01" \
+    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[2]}, nj: 257, nk: 1, wall_spacing: 0.005"
   for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py steady "$out/g$g" --rear 0.5 >"$out/g$g/figures.txt"; done
   {
-    echo "# unbounded cylinder, Re = 40; grids g1 g2 g3 (65, 129, 257 points around); then order, extrapolated value, GCI of the fine grid"
+    echo "# unbounded cylinder, Re = 40, far field at $radius D; grids g1 g2 g3 (65, 129, 257 points around); then order, extrapolated value, GCI of the fine grid"
     converge "$out" c_D
     converge "$out" recirculation_length
   } | tee "$out/summary.txt"
@@ -153,7 +158,7 @@ cylinder() {
 set terminal pngcairo size 700,450
 set output '$out/cylinder_re40.png'
 set datafile separator ','
-set title 'Unbounded cylinder, Re = 40: u on the wake centreline, three O-grids'
+set title 'Unbounded cylinder, Re = 40, far field at $radius D: u on the wake centreline, three O-grids'
 set grid
 set xlabel 'x / D'; set ylabel 'u / U'
 set xrange [0.5:5]
