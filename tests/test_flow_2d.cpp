@@ -327,3 +327,85 @@ TEST_CASE("wall forces: pressure exact for linear fields, viscous for quadratic 
   const WallForce2d plates = wall_force(mesh, parabola, zero, zero, 50, {false, false, true, true}, Eigen::Vector2d::Zero());
   CHECK(plates.viscous.x() == Approx(2 * 0.8 / 50).epsilon(1e-12));
 }
+
+namespace {
+
+// A time-dependent manufactured solution in the closed unit square (walls at rest): the stream
+// function psi = T(t) sin^2(pi x) sin^2(pi y), T = cos(pi t), whose velocity and its normal
+// derivative vanish on the walls, and p = T(t) cos(pi x) cos(pi y). The source S of Eq. (1) makes
+// it exact: S = T' v0 + T^2 (v0 . grad) v0 + T grad p0 - nu T lap v0.
+struct Unsteady {
+  double nu;
+  static double T(double t) { return std::cos(M_PI * t); }
+  static Eigen::Vector2d v0(const Eigen::Vector2d& x) {
+    const double a = M_PI * x.x(), b = M_PI * x.y();
+    return {M_PI * std::pow(std::sin(a), 2) * std::sin(2 * b), -M_PI * std::sin(2 * a) * std::pow(std::sin(b), 2)};
+  }
+  Eigen::Vector2d source(const Eigen::Vector2d& x, double t) const {
+    const double a = M_PI * x.x(), b = M_PI * x.y(), pi = M_PI, pi2 = M_PI * M_PI;
+    const double sa = std::sin(a), sb = std::sin(b), s2a = std::sin(2 * a), s2b = std::sin(2 * b), c2a = std::cos(2 * a), c2b = std::cos(2 * b);
+    const Eigen::Vector2d v = v0(x);
+    const double ux = pi2 * s2a * s2b, uy = 2 * pi2 * sa * sa * c2b, vx = -2 * pi2 * c2a * sb * sb, vy = -pi2 * s2a * s2b;
+    const Eigen::Vector2d lap(pi * s2b * (2 * pi2 * c2a - 4 * pi2 * sa * sa), pi * s2a * (4 * pi2 * sb * sb - 2 * pi2 * c2b));
+    const Eigen::Vector2d grad_p(-pi * sa * std::cos(b), -pi * std::cos(a) * sb);
+    const Eigen::Vector2d convection(v.x() * ux + v.y() * uy, v.x() * vx + v.y() * vy);
+    const double T0 = T(t), dT = -pi * std::sin(pi * t);
+    return dT * v + T0 * T0 * convection + T0 * grad_p - nu * T0 * lap;
+  }
+};
+
+// Velocity at t_end from the exact field at t = 0, with time step dt.
+std::vector<Eigen::Vector2d> unsteady_run(const DualMesh2d& mesh, double dt, double t_end, FlowOptions2d o) {
+  const Unsteady m{1.0 / o.reynolds};
+  o.time_step = dt;
+  IncompressibleFlow2d flow(mesh, std::vector<BoundaryCondition2d>(4), o);
+  flow.set_source([m](const Eigen::Vector2d& x, double t) { return m.source(x, t); });
+  for (std::size_t n = 0; n < mesh.nodes(); ++n) {
+    const Eigen::Vector2d v = Unsteady::v0(mesh.point(n));
+    flow.u()[n] = v.x(), flow.v()[n] = v.y();
+  }
+  const long steps = std::lround(t_end / dt);
+  for (long s = 0; s < steps; ++s) flow.step();
+  std::vector<Eigen::Vector2d> v;
+  for (std::size_t n = 0; n < mesh.nodes(); ++n) v.push_back({flow.u()[n], flow.v()[n]});
+  return v;
+}
+
+double max_difference(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  double d = 0;
+  for (std::size_t n = 0; n < a.size(); ++n) d = std::max(d, (a[n] - b[n]).norm());
+  return d;
+}
+
+}  // namespace
+
+// On one grid the spatial error is the same for every step: the differences between the
+// solutions at dt, dt/2, dt/4 and dt/8 (to t = 0.48, Re 10) are the temporal error alone, and
+// shrink by 2^p. Returns the two finer ratios' orders.
+std::pair<double, double> temporal_orders(const DualMesh2d& mesh, int outer_iterations) {
+  FlowOptions2d o;
+  o.reynolds = 10;
+  o.outer_iterations = outer_iterations;
+  const auto v1 = unsteady_run(mesh, 0.04, 0.48, o), v2 = unsteady_run(mesh, 0.02, 0.48, o), v3 = unsteady_run(mesh, 0.01, 0.48, o),
+             v4 = unsteady_run(mesh, 0.005, 0.48, o);
+  const double d12 = max_difference(v1, v2), d23 = max_difference(v2, v3), d34 = max_difference(v3, v4);
+  UNSCOPED_INFO("temporal differences " << d12 << ", " << d23 << ", " << d34 << ": orders " << std::log2(d12 / d23) << ", "
+                                        << std::log2(d23 / d34));
+  return {std::log2(d12 / d23), std::log2(d23 / d34)};
+}
+
+TEST_CASE("BDF2 with PISO converges at second order in time on a uniform grid", "[flow2d][mms][time]") {
+  // Measured: 1.79, 1.82 (1.24, 1.20 with the convecting flux and the upwind correction lagged at
+  // t^n instead of extrapolated to t^(n+1)).
+  const auto [first, second] = temporal_orders(DualMesh2d(square(33)), 1);
+  CHECK(first > 1.75);
+  CHECK(second > 1.75);
+}
+
+TEST_CASE("on a skewed grid, second order in time needs outer iterations", "[flow2d][mms][time]") {
+  // The explicit non-orthogonal diffusion correction from v^n is first order in time: 0.96, 0.95
+  // with one outer iteration; with two, 1.53, 1.63 (docs/flow-solver.md, known defect 5).
+  const auto [first, second] = temporal_orders(DualMesh2d(skewed_block(33, 33)), 2);
+  CHECK(first > 1.45);
+  CHECK(second > 1.55);
+}

@@ -38,6 +38,8 @@ IncompressibleFlow2d::IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<B
   d_.assign(n, 0.0);
   flux_.assign(mesh_.faces().size(), 0.0);
   flux_b_.assign(mesh_.boundary_faces().size(), 0.0);
+  flux_prev_ = flux_;
+  flux_b_prev_ = flux_b_;
   for (const DualFace& f : mesh_.faces()) {
     const Eigen::Vector2d d = mesh_.point(f.b) - mesh_.point(f.a);
     alpha_.push_back(f.area.squaredNorm() / f.area.dot(d));
@@ -134,12 +136,24 @@ void IncompressibleFlow2d::apply_velocity_conditions(std::size_t first, std::siz
 // coefficient of their dual cell too, so that every node's pressure is coupled to its neighbours.
 double IncompressibleFlow2d::face_d(std::size_t a, std::size_t b) const { return 0.5 * (d_[a] + d_[b]); }
 
-IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0, double c1, double c2) {
+IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0, double c1, double c2, bool extrapolate) {
   const std::size_t n = mesh_.nodes(), first = part_->first(), last = part_->last();
   const double nu = 1.0 / opt_.reynolds, dt = opt_.time_step;
-  std::vector<Eigen::Vector2d> grad_u, grad_v;
+  // The deferred corrections (below) are explicit. The convective one is taken from the
+  // extrapolation 2 v^n - v^(n-1) on the first outer iteration of a BDF2 step (from v^n alone
+  // it is first order in time); the non-orthogonal diffusion from v^n (extrapolated, it is
+  // unstable at large nu dt / h^2).
+  std::vector<Eigen::Vector2d> grad_u, grad_v, grad_ue, grad_ve;
   mesh_.gradient(u_, part_->near(), grad_u);
   mesh_.gradient(v_, part_->near(), grad_v);
+  if (extrapolate) {
+    std::vector<double> ue(n), ve(n);
+    for (std::size_t k = 0; k < n; ++k) ue[k] = 2 * u_[k] - u_prev_[k], ve[k] = 2 * v_[k] - v_prev_[k];
+    mesh_.gradient(ue, part_->near(), grad_ue);
+    mesh_.gradient(ve, part_->near(), grad_ve);
+  }
+  const auto& conv_u = extrapolate ? grad_ue : grad_u;
+  const auto& conv_v = extrapolate ? grad_ve : grad_v;
   Momentum m;
   m.diagonal.assign(n, 0.0);
   m.rhs_u.assign(n, 0.0);
@@ -160,7 +174,7 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
   const auto& faces = mesh_.faces();
   for (std::size_t f : local_faces_) {
     const DualFace& face = faces[f];
-    const double flux = flux_[f], diff = nu * alpha_[f];
+    const double flux = convecting(flux_[f], flux_prev_[f], extrapolate), diff = nu * alpha_[f];
     // Row a (flux leaves a) and row b (flux enters b: outgoing -flux).
     m.diagonal[face.a] += std::max(flux, 0.0) + diff;
     off[face.a].push_back({face.b, std::min(flux, 0.0) - diff});
@@ -173,8 +187,8 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
     double corr_u = 0, corr_v = 0;
     if (opt_.second_order_upwind) {
       const Eigen::Vector2d r = face.midpoint - mesh_.point(up);
-      corr_u = flux * grad_u[up].dot(r);
-      corr_v = flux * grad_v[up].dot(r);
+      corr_u = flux * conv_u[up].dot(r);
+      corr_v = flux * conv_v[up].dot(r);
     }
     const double nonorth_u = nu * 0.5 * (grad_u[face.a] + grad_u[face.b]).dot(cross);
     const double nonorth_v = nu * 0.5 * (grad_v[face.a] + grad_v[face.b]).dot(cross);
@@ -185,7 +199,9 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
   }
   // Boundary faces of nodes whose velocity is solved for (outlets): outflow carries v_P, no viscous flux.
   for (std::size_t k = first; k < last; ++k)
-    if (velocity_patch_[k] < 0) m.diagonal[k] += boundary_outflow(k);
+    if (velocity_patch_[k] < 0)
+      for (std::size_t e = mesh_.boundary_start(k); e < mesh_.boundary_start(k + 1); ++e)
+        m.diagonal[k] += convecting(flux_b_[e], flux_b_prev_[e], extrapolate);
   m.matrix.reserve(last - first);
   for (std::size_t k = first; k < last; ++k) {
     if (velocity_patch_[k] >= 0) {  // a velocity condition: identity row
@@ -333,6 +349,11 @@ void IncompressibleFlow2d::set_owned_part(std::vector<double>& full, const std::
   std::copy(local.begin(), local.end(), full.begin() + static_cast<long>(part_->first()));
 }
 
+// The flux that convects in the momentum equation: on the first outer iteration of a BDF2 step
+// the second-order extrapolation 2 F^n - F^(n-1) to t^(n+1) (the lagged F^n alone makes the
+// scheme first order in time: tests/test_flow_2d.cpp "[time]"), then the latest flux.
+double IncompressibleFlow2d::convecting(double now, double before, bool extrapolate) { return extrapolate ? 2 * now - before : now; }
+
 double IncompressibleFlow2d::boundary_outflow(std::size_t k) const {
   double sum = 0;
   for (std::size_t e = mesh_.boundary_start(k); e < mesh_.boundary_start(k + 1); ++e) sum += flux_b_[e];
@@ -409,9 +430,9 @@ StepReport2d IncompressibleFlow2d::step() {
   const bool bdf2 = steps_ > 0;
   const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;
   StepReport2d report;
-  const std::vector<double> u_n = u_, v_n = v_;
+  const std::vector<double> u_n = u_, v_n = v_, flux_n = flux_, flux_b_n = flux_b_;
   for (int outer = 0; outer < opt_.outer_iterations; ++outer) {
-    Momentum m = assemble_momentum(c0, c1, c2);
+    Momentum m = assemble_momentum(c0, c1, c2, bdf2 && outer == 0);
     // Predictor: momentum with the current pressure gradient.
     std::vector<Eigen::Vector2d> grad_p;
     mesh_.gradient(p_, part_->near(), grad_p);
@@ -453,6 +474,8 @@ StepReport2d IncompressibleFlow2d::step() {
   v_prev_ = v_old_;
   u_old_ = u_;
   v_old_ = v_;
+  flux_prev_ = flux_n;
+  flux_b_prev_ = flux_b_n;
   ++steps_;
   time_ += opt_.time_step;
   report.time = time_;
@@ -485,6 +508,8 @@ void IncompressibleFlow2d::gather_state() {
   for (std::vector<double>* f : {&u_old_, &v_old_, &u_prev_, &v_prev_}) part_->gather(*f);
   part_->gather(flux_, [&](std::size_t f) { return mesh_.faces()[f].a; });
   part_->gather(flux_b_, [&](std::size_t e) { return mesh_.boundary_faces()[e].node; });
+  part_->gather(flux_prev_, [&](std::size_t f) { return mesh_.faces()[f].a; });
+  part_->gather(flux_b_prev_, [&](std::size_t e) { return mesh_.boundary_faces()[e].node; });
 }
 
 void IncompressibleFlow2d::save(CheckpointWriter& w, const std::string& group) const {
@@ -494,6 +519,8 @@ void IncompressibleFlow2d::save(CheckpointWriter& w, const std::string& group) c
       {"u", &u_}, {"v", &v_}, {"p", &p_}, {"u_old", &u_old_}, {"v_old", &v_old_}, {"u_prev", &u_prev_}, {"v_prev", &v_prev_}, {"flux", &flux_}};
   for (const auto& [name, values] : fields) w.write(group + "/" + name, *values);
   w.write(group + "/flux_boundary", flux_b_);
+  w.write(group + "/flux_previous", flux_prev_);
+  w.write(group + "/flux_boundary_previous", flux_b_prev_);
 }
 
 void IncompressibleFlow2d::restore(const CheckpointReader& r, const std::string& group, const std::string& file) {
@@ -516,6 +543,11 @@ void IncompressibleFlow2d::restore(const CheckpointReader& r, const std::string&
   read("v_prev", v_prev_);
   read("flux", flux_);
   read("flux_boundary", flux_b_);
+  if (!r.has(group + "/flux_previous"))
+    throw InputError(file + ": the checkpoint has no " + group + "/flux_previous (written by a towtank before the second-order convecting flux); "
+                     "start the run again from the beginning");
+  read("flux_previous", flux_prev_);
+  read("flux_boundary_previous", flux_b_prev_);
   time_ = t[0];
   steps_ = static_cast<int>(n[0]);
 }

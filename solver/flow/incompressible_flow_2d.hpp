@@ -6,7 +6,7 @@
 //   sum_f F_f = 0                                                                    (continuity)
 //
 // BDF2 in time (c0, c1, c2) = (3/2, 2, -1/2), BDF1 on the first step; F_f = S_f . v_f the face
-// flux; v_f second-order upwind (linear reconstruction from the upwind node), implicit first-order
+// flux, convecting as 2 F^n - F^(n-1) on the first outer iteration (second order in time); v_f second-order upwind (linear reconstruction from the upwind node), implicit first-order
 // upwind plus a deferred correction; diffusion (grad v . S)_f = alpha_f (v_N - v_P) with
 // alpha_f = |S|^2 / (S . d_PN), plus the non-orthogonal remainder explicitly.
 // Pressure-velocity coupling: PISO (Issa 1985) with a momentum-interpolated (Rhie-Chow) face
@@ -144,7 +144,8 @@ class IncompressibleFlow2d {
   struct Momentum;  // the assembled momentum rows of one outer iteration
   void classify_nodes();
   void apply_velocity_conditions(std::size_t first, std::size_t last);  // nodes [first, last) and their boundary faces
-  Momentum assemble_momentum(double c0, double c1, double c2);
+  Momentum assemble_momentum(double c0, double c1, double c2, bool extrapolate);
+  static double convecting(double now, double before, bool extrapolate);
   int correct_pressure(const Momentum& m, bool first);
   double face_d(std::size_t a, std::size_t b) const;
   double boundary_outflow(std::size_t node) const;  // sum of the node's boundary-face fluxes
@@ -174,6 +175,7 @@ class IncompressibleFlow2d {
   std::vector<double> alpha_;                         // |S|^2 / (S . d) per face
   std::vector<std::vector<std::pair<std::size_t, Eigen::Vector2d>>> gradient_stencils_;  // of every node
   std::vector<double> flux_b_;                        // boundary face fluxes, mesh.boundary_faces() order
+  std::vector<double> flux_prev_, flux_b_prev_;       // the same at t^(n-1)
   std::vector<int> velocity_patch_;                   // -1, or the patch whose velocity a node takes
   std::vector<Eigen::Vector2d> slip_normal_;          // unit normal of slip nodes, zero elsewhere
   std::vector<char> pressure_fixed_;
