@@ -31,6 +31,8 @@ const config::SectionSpec& case_schema() {
     flow.keys = {real("reynolds", "Reynolds number U0 L / nu").above(0),
                  real("froude", "Froude number U0 / sqrt(g L); gravity is 1/Fr^2 in the project's units").above(0),
                  vector3("initial_velocity", "the velocity everywhere at t = 0 (a free stream: an impulsive start; a small cross-flow part seeds vortex shedding); boundary conditions apply on top")
+                     .with_default(Eigen::Vector3d(0, 0, 0)),
+                 vector3("body_force", "a uniform force per unit mass (S of Eq. 1, U0^2/L): the mean pressure gradient that drives a periodic channel")
                      .with_default(Eigen::Vector3d(0, 0, 0))};
     SectionSpec time;
     time.keys = {real("step", "time step (L/U0)").above(0).with_default(0.01),

@@ -163,19 +163,30 @@ void log_patches(const DualMesh2d& mesh, const std::vector<BoundaryCondition2d>&
     spdlog::info("  {:<24} {}", mesh.patch_name(p),
                  faces[static_cast<std::size_t>(p)] ? std::string(kinds[static_cast<int>(bcs[static_cast<std::size_t>(p)].kind)]) + " (" +
                                                           std::to_string(faces[static_cast<std::size_t>(p)]) + " boundary nodes)"
-                                                    : std::string("joined (interface or seam)"));
+                                                    : std::string("joined (interface, seam or periodic)"));
 }
 
 int run_flow(const RunArgs& a) {
   RunContext r = open_run(a.case_file, a.output);
   const config::Section& c = r.config;
   const std::vector<StructuredBlock> blocks = planar_blocks(c);
-  const DualMesh2d mesh(blocks);
+  std::vector<std::string> names;
+  for (const StructuredBlock& b : blocks) names.push_back(b.name());
+  const std::vector<PeriodicPair> periodic = periodic_pairs(c, names);
+  const DualMesh2d mesh = [&] {
+    try {
+      return DualMesh2d(blocks, periodic);
+    } catch (const InputError& e) {
+      throw InputError(a.case_file + ": the grid: " + e.what());
+    }
+  }();
   const std::vector<BoundaryCondition2d> bcs = boundary_conditions(c, mesh);
   IncompressibleFlow2d flow(mesh, bcs, flow_options(c), MPI_COMM_WORLD);
   // Under mpirun the ranks share the nodes; rank 0 writes every file.
   const bool root = flow.partition().rank() == 0;
   const Eigen::Vector3d initial = c.section("flow").get_vector("initial_velocity");
+  if (const Eigen::Vector2d g = c.section("flow").get_vector("body_force").head<2>(); !g.isZero())
+    flow.set_source([g](const Eigen::Vector2d&, double) { return g; });
   std::fill(flow.u().begin(), flow.u().end(), initial.x());
   std::fill(flow.v().begin(), flow.v().end(), initial.y());
   const config::Section& time = c.section("time");
@@ -190,6 +201,7 @@ int run_flow(const RunArgs& a) {
     spdlog::info("grid: {} blocks, {} nodes ({} shared by blocks); Re = {}, dt = {}, {} steps at most", blocks.size(), mesh.nodes(), mesh.shared_nodes(),
                  flow_options(c).reynolds, dt, steps);
   log_patches(mesh, bcs);
+  for (const Eigen::Vector2d& t : mesh.periods()) spdlog::info("  periodic: a pair of sides joined with the period ({}, {})", t.x(), t.y());
   if (flow.partition().parallel())
     spdlog::info("MPI: {} ranks, {} to {} nodes each (rank 0: {} owned, {} halo)", flow.partition().size(), mesh.nodes() / flow.partition().size(),
                  (mesh.nodes() + flow.partition().size() - 1) / flow.partition().size(), flow.partition().owned(), flow.partition().halo_size());

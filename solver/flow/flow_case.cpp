@@ -18,24 +18,29 @@ std::string side_problem(const std::string& text) {
   return "";
 }
 
-// The patch a side names on this mesh; fails naming the entry (file:line) when there is none.
-int patch_of(const config::Section& entry, const std::string& key, const std::string& text, const DualMesh2d& mesh) {
+// The patch a side names among these blocks; fails naming the entry (file:line) when there is none.
+int patch_of(const config::Section& entry, const std::string& key, const std::string& text, const std::vector<std::string>& blocks) {
   const auto dot = text.find_last_of('.');
   const std::string side = text.substr(dot == std::string::npos ? 0 : dot + 1);
   const int s = static_cast<int>(std::find(kSideNames.begin(), kSideNames.end(), side) - kSideNames.begin());
   if (dot == std::string::npos) {
-    if (mesh.block_count() != 1)
-      entry.fail(key, "'" + text + "': this grid has " + std::to_string(mesh.block_count()) + " blocks; name the block, as in " +
-                          mesh.block_name(0) + "." + side);
+    if (blocks.size() != 1)
+      entry.fail(key, "'" + text + "': this grid has " + std::to_string(blocks.size()) + " blocks; name the block, as in " + blocks[0] + "." + side);
     return s;
   }
   const std::string block = text.substr(0, dot);
   std::string known;
-  for (int b = 0; b < mesh.block_count(); ++b) {
-    if (mesh.block_name(b) == block) return DualMesh2d::patch(b, static_cast<Side>(s));
-    known += (b ? ", " : "") + mesh.block_name(b);
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    if (blocks[b] == block) return DualMesh2d::patch(static_cast<int>(b), static_cast<Side>(s));
+    known += (b ? ", " : "") + blocks[b];
   }
   entry.fail(key, "'" + text + "': no block '" + block + "' (the blocks are " + known + ")");
+}
+
+int patch_of(const config::Section& entry, const std::string& key, const std::string& text, const DualMesh2d& mesh) {
+  std::vector<std::string> names;
+  for (int b = 0; b < mesh.block_count(); ++b) names.push_back(mesh.block_name(b));
+  return patch_of(entry, key, text, names);
 }
 
 // u = 4 s (1 - s) peak, s the position along the side between its end points.
@@ -60,7 +65,7 @@ config::SectionSpec boundary_spec() {
   s.keys = {text("side", "the side of the grid: imin, imax, jmin, jmax (i = 0, i = ni-1, j = 0, j = nj-1); <block>.<side> on a grid of several blocks")
                 .required()
                 .rule(side_problem),
-            choice("type", {"wall", "inlet", "outlet", "slip", "far_field"}, "the boundary condition").required()};
+            choice("type", {"wall", "inlet", "outlet", "slip", "far_field", "periodic"}, "the boundary condition").required()};
   s.selector = "type";
   s.variants["wall"] = {"no-slip wall moving with `velocity` (a lid, a moving wall)",
                         {vector3("velocity", "wall velocity (U0); z ignored in 2D").with_default(Eigen::Vector3d(0, 0, 0))}};
@@ -72,8 +77,31 @@ config::SectionSpec boundary_spec() {
   s.variants["slip"] = {"no flux and no shear: a symmetry plane or slip wall", {}};
   s.variants["far_field"] = {"free stream: its velocity where it enters, an outlet at `pressure` where it leaves",
                              {vector3("velocity", "free-stream velocity (U0)").required(), real("pressure", "free-stream pressure").with_default(0.0)}};
+  s.variants["periodic"] = {"joined to its `partner` side moved by the period (the translation between the two sides): what leaves one enters the other",
+                            {text("partner", "the other side: imin, ... or <block>.<side>; its points must be this side's moved by one translation")
+                                 .required()
+                                 .rule(side_problem)}};
   s.unique_in_list = {"side"};
   return s;
+}
+
+std::vector<PeriodicPair> periodic_pairs(const config::Section& c, const std::vector<std::string>& blocks) {
+  std::vector<PeriodicPair> pairs;
+  if (!c.has("boundaries")) return pairs;
+  std::vector<int> listed;  // patches already in a pair
+  for (const config::Section& b : c.list("boundaries")) {
+    if (b.get_text("type") != "periodic") continue;
+    const int a = patch_of(b, "side", b.get_text("side"), blocks), p = patch_of(b, "partner", b.get_text("partner"), blocks);
+    if (a == p) b.fail("partner", "a side cannot be periodic with itself; name the opposite side");
+    const bool same = std::any_of(pairs.begin(), pairs.end(), [&](const PeriodicPair& q) { return q.patch_a == p && q.patch_b == a; });
+    if (same) continue;  // the partner's own entry, naming this side back
+    for (int patch : {a, p})
+      if (std::find(listed.begin(), listed.end(), patch) != listed.end())
+        b.fail("side", "'" + b.get_text(patch == a ? "side" : "partner") + "' is already periodic with another side");
+    listed.push_back(a), listed.push_back(p);
+    pairs.push_back({a, p});
+  }
+  return pairs;
 }
 
 config::SectionSpec solver_spec() {
@@ -160,6 +188,7 @@ std::vector<BoundaryCondition2d> boundary_conditions(const config::Section& c, c
   std::vector<BoundaryCondition2d> patches(static_cast<std::size_t>(mesh.patch_count()));
   if (!c.has("boundaries")) return patches;
   for (const config::Section& b : c.list("boundaries")) {
+    if (b.get_text("type") == "periodic") continue;  // joined when the mesh was built (periodic_pairs)
     const int patch = patch_of(b, "side", b.get_text("side"), mesh);
     if (!has_faces(mesh, patch))
       b.fail("side", "'" + b.get_text("side") + "' is joined to another block or to itself (an interface or O-grid seam): it takes no condition; remove the entry");

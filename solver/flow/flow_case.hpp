@@ -16,6 +16,10 @@ config::SectionSpec probe_spec();     // one `probes:` entry
 // The patches a `forces:` section counts, per patch of the mesh.
 std::vector<bool> force_walls(const config::Section& forces, const DualMesh2d& mesh);
 
+// The periodic pairs of the `boundaries:` entries of type periodic, among the named blocks (the
+// mesh is built with them). A side and its partner may both be listed, naming each other.
+std::vector<PeriodicPair> periodic_pairs(const config::Section& c, const std::vector<std::string>& blocks);
+
 // Conditions per patch of the mesh (four per block); patches not listed are no-slip walls. An
 // entry naming an unknown block, or a side joined to another block (an interface, a seam), is
 // refused with its file and line.

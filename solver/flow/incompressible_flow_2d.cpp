@@ -41,7 +41,7 @@ IncompressibleFlow2d::IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<B
   flux_prev_ = flux_;
   flux_b_prev_ = flux_b_;
   for (const DualFace& f : mesh_.faces()) {
-    const Eigen::Vector2d d = mesh_.point(f.b) - mesh_.point(f.a);
+    const Eigen::Vector2d& d = f.edge;
     alpha_.push_back(f.area.squaredNorm() / f.area.dot(d));
   }
   for (std::size_t k = 0; k < n; ++k) gradient_stencils_.push_back(mesh_.gradient_stencil(k));
@@ -181,12 +181,12 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
     m.diagonal[face.b] += std::max(-flux, 0.0) + diff;
     off[face.b].push_back({face.a, std::min(-flux, 0.0) - diff});
     // Deferred corrections: second-order upwind minus first-order, and non-orthogonal diffusion.
-    const Eigen::Vector2d d = mesh_.point(face.b) - mesh_.point(face.a);
+    const Eigen::Vector2d& d = face.edge;
     const Eigen::Vector2d cross = face.area - alpha_[f] * d;
     const std::size_t up = flux >= 0 ? face.a : face.b;
     double corr_u = 0, corr_v = 0;
     if (opt_.second_order_upwind) {
-      const Eigen::Vector2d r = face.midpoint - mesh_.point(up);
+      const Eigen::Vector2d r = (up == face.a ? 0.5 : -0.5) * face.edge;  // to the edge midpoint
       corr_u = flux * conv_u[up].dot(r);
       corr_v = flux * conv_v[up].dot(r);
     }
@@ -264,7 +264,7 @@ int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
     if (!first) break;
     const DualFace& face = faces[f];
     const double df = face_d(face.a, face.b);
-    const Eigen::Vector2d d = mesh_.point(face.b) - mesh_.point(face.a);
+    const Eigen::Vector2d& d = face.edge;
     auto& cf = c[f];
     cf.push_back({face.b, -df * alpha_[f]});
     cf.push_back({face.a, df * alpha_[f]});

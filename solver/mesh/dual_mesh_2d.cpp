@@ -49,15 +49,16 @@ const char* side_name(Side s) {
   return names[static_cast<int>(s)];
 }
 
-DualMesh2d::DualMesh2d(const StructuredBlock& block) : DualMesh2d(std::vector<StructuredBlock>{block}) {}
+DualMesh2d::DualMesh2d(const StructuredBlock& block, const std::vector<PeriodicPair>& periodic)
+    : DualMesh2d(std::vector<StructuredBlock>{block}, periodic) {}
 
-DualMesh2d::DualMesh2d(const std::vector<StructuredBlock>& blocks) {
+DualMesh2d::DualMesh2d(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic) {
   if (blocks.empty()) throw InputError("the 2D solver needs at least one block");
   for (const StructuredBlock& b : blocks) {
     if (!b.is_planar()) throw InputError("block '" + b.name() + "': the 2D solver needs a planar block (nk = 1)");
     if (b.ni() < 2 || b.nj() < 2) throw InputError("block '" + b.name() + "': needs at least 2 x 2 points");
   }
-  merge_points(blocks);
+  merge_points(blocks, periodic);
   build_duals();
   build_gradients();
 }
@@ -79,10 +80,10 @@ std::string DualMesh2d::patch_name(int patch) const {
 std::pair<Eigen::Vector2d, Eigen::Vector2d> DualMesh2d::patch_ends(int patch) const {
   const int b = patch / 4, last_i = ni(b) - 1, last_j = nj(b) - 1;
   switch (static_cast<Side>(patch % 4)) {
-    case Side::IMin: return {x_[node(b, 0, 0)], x_[node(b, 0, last_j)]};
-    case Side::IMax: return {x_[node(b, last_i, 0)], x_[node(b, last_i, last_j)]};
-    case Side::JMin: return {x_[node(b, 0, 0)], x_[node(b, last_i, 0)]};
-    case Side::JMax: return {x_[node(b, 0, last_j)], x_[node(b, last_i, last_j)]};
+    case Side::IMin: return {local(b, 0, 0), local(b, 0, last_j)};
+    case Side::IMax: return {local(b, last_i, 0), local(b, last_i, last_j)};
+    case Side::JMin: return {local(b, 0, 0), local(b, last_i, 0)};
+    case Side::JMax: return {local(b, 0, last_j), local(b, last_i, last_j)};
   }
   return {};
 }
@@ -93,8 +94,26 @@ Eigen::Vector2d DualMesh2d::boundary_area(int patch, std::size_t n) const {
   return Eigen::Vector2d::Zero();
 }
 
-// Points of block boundaries closer than 1e-6 of the shortest grid edge at either become one node.
-void DualMesh2d::merge_points(const std::vector<StructuredBlock>& blocks) {
+namespace {
+
+// The points of one block side, in order, as indices into the flattened points of all blocks.
+std::vector<std::size_t> side_points(const StructuredBlock& b, std::size_t offset, Side side) {
+  std::vector<std::size_t> p;
+  const int ni = b.ni(), nj = b.nj();
+  const bool along_j = side == Side::IMin || side == Side::IMax;
+  const int fixed = side == Side::IMin || side == Side::JMin ? 0 : along_j ? ni - 1 : nj - 1;
+  for (int k = 0; k < (along_j ? nj : ni); ++k) {
+    const int i = along_j ? fixed : k, j = along_j ? k : fixed;
+    p.push_back(offset + static_cast<std::size_t>(i) + static_cast<std::size_t>(ni) * static_cast<std::size_t>(j));
+  }
+  return p;
+}
+
+}  // namespace
+
+// Points of block boundaries closer than 1e-6 of the shortest grid edge at either become one node;
+// so do the points of periodic sides, after the translation between the sides' centroids.
+void DualMesh2d::merge_points(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic) {
   std::vector<std::size_t> offset(blocks.size() + 1, 0);
   for (std::size_t b = 0; b < blocks.size(); ++b) offset[b + 1] = offset[b] + blocks[b].point_count();
   std::vector<Eigen::Vector2d> xb(offset.back());
@@ -127,9 +146,44 @@ void DualMesh2d::merge_points(const std::vector<StructuredBlock>& blocks) {
     for (std::size_t c = a + 1; c < candidates.size() && xb[candidates[c].point].x() - xb[candidates[a].point].x() <= candidates[a].tolerance; ++c)
       if ((xb[candidates[c].point] - xb[candidates[a].point]).norm() <= std::min(candidates[a].tolerance, candidates[c].tolerance))
         sets.join(candidates[a].point, candidates[c].point);
+  for (const PeriodicPair& pair : periodic) {
+    auto name = [&](int patch) { return blocks[static_cast<std::size_t>(patch / 4)].name() + "." + side_name(static_cast<Side>(patch % 4)); };
+    auto points = [&](int patch) {
+      return side_points(blocks[static_cast<std::size_t>(patch / 4)], offset[static_cast<std::size_t>(patch / 4)], static_cast<Side>(patch % 4));
+    };
+    const std::vector<std::size_t> a = points(pair.patch_a), b = points(pair.patch_b);
+    if (pair.patch_a == pair.patch_b || a.size() != b.size())
+      throw InputError("periodic sides " + name(pair.patch_a) + " and " + name(pair.patch_b) + ": " +
+                       (pair.patch_a == pair.patch_b ? std::string("a side cannot be its own partner")
+                                                     : "they have " + std::to_string(a.size()) + " and " + std::to_string(b.size()) +
+                                                           " points; periodic sides need matching points"));
+    Eigen::Vector2d ca = Eigen::Vector2d::Zero(), cb = Eigen::Vector2d::Zero();
+    double shortest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      ca += xb[a[k]] / double(a.size()), cb += xb[b[k]] / double(b.size());
+      if (k > 0) shortest = std::min({shortest, (xb[a[k]] - xb[a[k - 1]]).norm(), (xb[b[k]] - xb[b[k - 1]]).norm()});
+    }
+    const Eigen::Vector2d t = cb - ca;
+    const double tolerance = 1e-6 * shortest;
+    if (t.norm() <= tolerance) throw InputError("periodic sides " + name(pair.patch_a) + " and " + name(pair.patch_b) + " coincide: join them as an interface instead");
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      std::size_t best = b[0];
+      for (std::size_t q : b)
+        if ((xb[a[k]] + t - xb[q]).norm() < (xb[a[k]] + t - xb[best]).norm()) best = q;
+      if (!((xb[a[k]] + t - xb[best]).norm() <= tolerance)) {
+        char text[200];
+        std::snprintf(text, sizeof text, "point %zu of %s at (%g, %g), moved by the period (%g, %g), meets no point of %s (the nearest is %g away)", k,
+                      name(pair.patch_a).c_str(), xb[a[k]].x(), xb[a[k]].y(), t.x(), t.y(), name(pair.patch_b).c_str(), (xb[a[k]] + t - xb[best]).norm());
+        throw InputError("periodic sides " + name(pair.patch_a) + " and " + name(pair.patch_b) + " do not match: " + text);
+      }
+      sets.join(a[k], best);
+    }
+    periods_.push_back(t);
+  }
   std::vector<std::size_t> id(xb.size(), std::numeric_limits<std::size_t>::max());
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    BlockNodes bn{blocks[b].name(), blocks[b].ni(), blocks[b].nj(), {}};
+    BlockNodes bn{blocks[b].name(), blocks[b].ni(), blocks[b].nj(), {}, {}};
+    bn.x.assign(xb.begin() + static_cast<long>(offset[b]), xb.begin() + static_cast<long>(offset[b + 1]));
     bn.node.resize(blocks[b].point_count());
     for (std::size_t n = 0; n < blocks[b].point_count(); ++n) {
       const std::size_t r = sets.root(offset[b] + n);
@@ -155,15 +209,18 @@ void DualMesh2d::merge_points(const std::vector<StructuredBlock>& blocks) {
 // boundary edge, c_k gets the outward half edge right_normal(x_k, M) and c_k+1 right_normal(M, x_k+1).
 void DualMesh2d::build_duals() {
   std::unordered_map<std::uint64_t, std::size_t> face_of;
-  auto make_face = [&](std::size_t a, std::size_t b) {
-    if (a == b) throw InputError(describe(a) + ": two neighbouring grid points coincide (a collapsed edge); the 2D solver needs cells of positive area");
-    if (face_of.emplace(edge_key(a, b), faces_.size()).second) faces_.push_back({a, b, Eigen::Vector2d::Zero(), 0.5 * (x_[a] + x_[b])});
+  // The edge from block b's point (i, j) to (i + di, j + dj), in the block's frame.
+  auto make_face = [&](int b, int i, int j, int di, int dj) {
+    const std::size_t a = node(b, i, j), c = node(b, i + di, j + dj);
+    if (a == c) throw InputError(describe(a) + ": two neighbouring grid points coincide (a collapsed edge); the 2D solver needs cells of positive area");
+    const Eigen::Vector2d &xa = local(b, i, j), &xc = local(b, i + di, j + dj);
+    if (face_of.emplace(edge_key(a, c), faces_.size()).second) faces_.push_back({a, c, Eigen::Vector2d::Zero(), 0.5 * (xa + xc), xc - xa});
   };
   for (int b = 0; b < block_count(); ++b) {
     for (int j = 0; j < nj(b); ++j)
-      for (int i = 0; i + 1 < ni(b); ++i) make_face(node(b, i, j), node(b, i + 1, j));
+      for (int i = 0; i + 1 < ni(b); ++i) make_face(b, i, j, 1, 0);
     for (int j = 0; j + 1 < nj(b); ++j)
-      for (int i = 0; i < ni(b); ++i) make_face(node(b, i, j), node(b, i, j + 1));
+      for (int i = 0; i < ni(b); ++i) make_face(b, i, j, 0, 1);
   }
   volume_.assign(nodes(), 0.0);
   std::vector<int> quads_at_face(faces_.size(), 0), turning(faces_.size(), 0);  // turning: +1 per cell passing a -> b, -1 for b -> a
@@ -176,13 +233,15 @@ void DualMesh2d::build_duals() {
     for (int j = 0; j + 1 < nj(b); ++j)
       for (int i = 0; i + 1 < ni(b); ++i) {
         const std::size_t corner[4] = {node(b, i, j), node(b, i + 1, j), node(b, i + 1, j + 1), node(b, i, j + 1)};  // counter-clockwise
+        const Eigen::Vector2d x[4] = {local(b, i, j), local(b, i + 1, j), local(b, i + 1, j + 1), local(b, i, j + 1)};  // in the block's frame
         // The block side each edge lies on, or -1: edge k joins corner k and k+1.
         const int edge_side[4] = {j == 0 ? 2 : -1, i + 2 == ni(b) ? 1 : -1, j + 2 == nj(b) ? 3 : -1, i == 0 ? 0 : -1};
-        const Eigen::Vector2d c = 0.25 * (x_[corner[0]] + x_[corner[1]] + x_[corner[2]] + x_[corner[3]]);
+        const Eigen::Vector2d c = 0.25 * (x[0] + x[1] + x[2] + x[3]);
         for (int k = 0; k < 4; ++k) {
-          const std::size_t p = corner[k], next = corner[(k + 1) % 4], prev = corner[(k + 3) % 4];
-          const Eigen::Vector2d m = 0.5 * (x_[p] + x_[next]);
-          const double area = triangle_area(x_[p], m, c) + triangle_area(x_[p], c, 0.5 * (x_[p] + x_[prev]));
+          const std::size_t p = corner[k], next = corner[(k + 1) % 4];
+          const Eigen::Vector2d &xp = x[k], &xnext = x[(k + 1) % 4], &xprev = x[(k + 3) % 4];
+          const Eigen::Vector2d m = 0.5 * (xp + xnext);
+          const double area = triangle_area(xp, m, c) + triangle_area(xp, c, 0.5 * (xp + xprev));
           if (!(area > 0))
             throw InputError("block '" + block_name(b) + "': quadrilateral (" + std::to_string(i) + ", " + std::to_string(j) +
                              ") is folded, degenerate or left-handed; check the grid with towtank grid info");
@@ -193,7 +252,7 @@ void DualMesh2d::build_duals() {
           turning[f] += faces_[f].a == p ? 1 : -1;
           if (edge_side[k] >= 0) {
             const int patch = 4 * b + edge_side[k];
-            half_edges.push_back({f, {p, patch, right_normal(x_[p], m)}, {next, patch, right_normal(m, x_[next])}});
+            half_edges.push_back({f, {p, patch, right_normal(xp, m)}, {next, patch, right_normal(m, xnext)}});
           }
         }
       }
@@ -224,23 +283,40 @@ void DualMesh2d::add_metric_stencil(int b, int i, int j, bool second_order_bound
                                     std::vector<std::pair<std::size_t, Eigen::Vector2d>>& w) const {
   // d/d(xi) along (di, dj) as weights on nodes: central inside and across joined sides; one-sided on
   // the domain's boundary, two points (first order) or three, (-3 f0 + 4 f1 - f2) / 2 (second order).
-  using Difference = std::vector<std::pair<std::size_t, double>>;
+  // Each term: node, weight, and its position relative to this node (the weights sum to zero):
+  // the block's own points in its frame, a point across a joined side by the edge vector to it.
+  struct Term {
+    std::size_t node;
+    double weight;
+    Eigen::Vector2d at;
+  };
+  using Difference = std::vector<Term>;
   const std::size_t self = node(b, i, j);
+  const Eigen::Vector2d& origin = local(b, i, j);
+  auto own = [&](int ii, int jj, double weight) { return Term{node(b, ii, jj), weight, local(b, ii, jj) - origin}; };
   auto difference = [&](int di, int dj) -> Difference {
     const int count = di ? ni(b) : nj(b), at = di ? i : j;
     // Across a joined side the grid line continues into the other block (an interface, a seam).
-    const std::size_t below = at > 0 ? node(b, i - di, j - dj) : across(self, di ? 0 : 2);
-    const std::size_t above = at < count - 1 ? node(b, i + di, j + dj) : across(self, di ? 1 : 3);
-    if (below != kNone && above != kNone) return {{above, 0.5}, {below, -0.5}};
+    const std::size_t below_across = at > 0 ? kNone : across(self, di ? 0 : 2), above_across = at < count - 1 ? kNone : across(self, di ? 1 : 3);
+    const bool has_below = at > 0 || below_across != kNone, has_above = at < count - 1 || above_across != kNone;
+    auto below = [&] { return at > 0 ? own(i - di, j - dj, -0.5) : Term{below_across, -0.5, offset_to(self, below_across)}; };
+    auto above = [&] { return at < count - 1 ? own(i + di, j + dj, 0.5) : Term{above_across, 0.5, offset_to(self, above_across)}; };
+    if (has_below && has_above) return {above(), below()};
     const bool three = second_order_boundary && count >= 3;
-    if (below == kNone && three) return {{self, -1.5}, {node(b, i + di, j + dj), 2.0}, {node(b, i + 2 * di, j + 2 * dj), -0.5}};
-    if (above == kNone && three) return {{self, 1.5}, {node(b, i - di, j - dj), -2.0}, {node(b, i - 2 * di, j - 2 * dj), 0.5}};
-    if (below == kNone) return {{above, 1.0}, {self, -1.0}};
-    return {{self, 1.0}, {below, -1.0}};
+    if (!has_below && three) return {own(i, j, -1.5), own(i + di, j + dj, 2.0), own(i + 2 * di, j + 2 * dj, -0.5)};
+    if (!has_above && three) return {own(i, j, 1.5), own(i - di, j - dj, -2.0), own(i - 2 * di, j - 2 * dj, 0.5)};
+    if (!has_below) {
+      Term t = above();
+      t.weight = 1.0;
+      return {t, own(i, j, -1.0)};
+    }
+    Term t = below();
+    t.weight = -1.0;
+    return {own(i, j, 1.0), t};
   };
   auto apply = [&](const Difference& d) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    for (const auto& [m, c] : d) sum += c * x_[m];
+    for (const Term& t : d) sum += t.weight * t.at;
     return sum;
   };
   const Difference dxi = difference(1, 0), deta = difference(0, 1);
@@ -257,24 +333,25 @@ void DualMesh2d::add_metric_stencil(int b, int i, int j, bool second_order_bound
     w.push_back({m, c});
   };
   for (const auto& [d, s] : {std::pair{dxi, s_xi}, {deta, s_eta}})
-    for (const auto& [m, c] : d) add(m, c * s / jac);
+    for (const Term& t : d) add(t.node, t.weight * s / jac);
+}
+
+Eigen::Vector2d DualMesh2d::offset_to(std::size_t n, std::size_t m) const {
+  for (const Neighbour& k : neighbours_[n])
+    if (k.node == m) return k.offset;
+  throw std::logic_error(describe(m) + " is not an edge neighbour of " + describe(n));
 }
 
 // Weighted least squares over the edge neighbours m of n (weights 1/|d|^2, d = x_m - x_n):
 // grad = A^-1 sum w d (phi_m - phi_n), A = sum w d d^T; exact for linear phi.
-void DualMesh2d::add_least_squares_stencil(std::size_t n, const std::vector<std::vector<std::size_t>>& neighbours,
-                                           std::vector<std::pair<std::size_t, Eigen::Vector2d>>& w) const {
+void DualMesh2d::add_least_squares_stencil(std::size_t n, std::vector<std::pair<std::size_t, Eigen::Vector2d>>& w) const {
   Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
-  for (std::size_t m : neighbours[n]) {
-    const Eigen::Vector2d d = x_[m] - x_[n];
-    a += d * d.transpose() / d.squaredNorm();
-  }
+  for (const Neighbour& m : neighbours_[n]) a += m.offset * m.offset.transpose() / m.offset.squaredNorm();
   const Eigen::Matrix2d inv = a.inverse();
   Eigen::Vector2d self = Eigen::Vector2d::Zero();
-  for (std::size_t m : neighbours[n]) {
-    const Eigen::Vector2d d = x_[m] - x_[n];
-    const Eigen::Vector2d c = inv * d / d.squaredNorm();
-    w.push_back({m, c});
+  for (const Neighbour& m : neighbours_[n]) {
+    const Eigen::Vector2d c = inv * m.offset / m.offset.squaredNorm();
+    w.push_back({m.node, c});
     self -= c;
   }
   w.push_back({n, self});
@@ -289,7 +366,7 @@ std::size_t DualMesh2d::across(std::size_t n, int direction) const {
 // block's grid line leaves the block, its continuation is the edge neighbour in the other block most
 // nearly opposite to the step into the block (at more than 120 degrees from it); there is none on
 // the domain's boundary.
-void DualMesh2d::find_across(const std::vector<std::vector<std::size_t>>& neighbours) {
+void DualMesh2d::find_across() {
   for (std::size_t n = 0; n < nodes(); ++n) {
     if (multiplicity_[n] != 2) continue;
     const int b = owner_block_[n], i = owner_i_[n], j = owner_j_[n];
@@ -301,13 +378,13 @@ void DualMesh2d::find_across(const std::vector<std::vector<std::size_t>>& neighb
       const int di = steps[direction][0], dj = steps[direction][1];
       const bool leaves = i + di < 0 || j + dj < 0 || i + di >= ni(b) || j + dj >= nj(b);
       if (!leaves || i - di < 0 || j - dj < 0 || i - di >= ni(b) || j - dj >= nj(b)) continue;
-      const Eigen::Vector2d inward = (x_[node(b, i - di, j - dj)] - x_[n]).normalized();
+      const Eigen::Vector2d inward = (local(b, i - di, j - dj) - local(b, i, j)).normalized();
       double best = -0.5;
       std::size_t found = kNone;
-      for (std::size_t m : neighbours[n]) {
-        if (std::find(own.begin(), own.end(), m) != own.end()) continue;
-        const double c = (x_[m] - x_[n]).normalized().dot(inward);
-        if (c < best) best = c, found = m;
+      for (const Neighbour& m : neighbours_[n]) {
+        if (std::find(own.begin(), own.end(), m.node) != own.end()) continue;
+        const double c = m.offset.normalized().dot(inward);
+        if (c < best) best = c, found = m.node;
       }
       if (found != kNone) across_[4 * static_cast<std::uint64_t>(n) + static_cast<std::uint64_t>(direction)] = found;
     }
@@ -315,18 +392,18 @@ void DualMesh2d::find_across(const std::vector<std::vector<std::size_t>>& neighb
 }
 
 void DualMesh2d::build_gradients() {
-  std::vector<std::vector<std::size_t>> neighbours(nodes());
+  neighbours_.assign(nodes(), {});
   for (const DualFace& f : faces_) {
-    neighbours[f.a].push_back(f.b);
-    neighbours[f.b].push_back(f.a);
+    neighbours_[f.a].push_back({f.b, f.edge});
+    neighbours_[f.b].push_back({f.a, -f.edge});
   }
-  find_across(neighbours);
+  find_across();
   grad_start_.assign(1, 0);
   std::vector<std::pair<std::size_t, Eigen::Vector2d>> w;
   for (std::size_t n = 0; n < nodes(); ++n) {
     w.clear();
     if (multiplicity_[n] <= 2) add_metric_stencil(owner_block_[n], owner_i_[n], owner_j_[n], false, w);
-    else add_least_squares_stencil(n, neighbours, w);
+    else add_least_squares_stencil(n, w);
     for (const auto& [m, c] : w) {
       grad_col_.push_back(m);
       grad_weight_.push_back(c);

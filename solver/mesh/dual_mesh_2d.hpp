@@ -10,6 +10,10 @@
 // block's quadrilateral, so a point-matched interface in any face orientation, and an O-grid seam,
 // are interior to the mesh. Edges on one block's boundary only are the domain's boundary and belong
 // to a patch: (block, side), with sides IMin, IMax, JMin, JMax of that block.
+// Periodic sides are joined the same way, after a translation (the period): a node on the seam
+// has one representative position (point()), so geometry is taken in each cell's own frame (its
+// block's points) and relations between nodes are edge vectors (DualFace::edge), never the
+// difference of two nodes' positions.
 //
 //   - face between nodes a and b: area vector S, oriented from a to b
 //   - boundary faces of a node, per patch, outward
@@ -35,12 +39,20 @@ namespace towtank {
 enum class Side { IMin = 0, IMax, JMin, JMax };
 const char* side_name(Side s);  // "imin", "imax", "jmin", "jmax"
 
-// An interior dual face between nodes a and b: area vector oriented from a to b, and the
-// midpoint of the edge a-b.
+// An interior dual face between nodes a and b: area vector oriented from a to b, the midpoint of
+// the edge a-b and the edge vector from a to b (in a cell's frame: across a periodic seam it is
+// not point(b) - point(a)).
 struct DualFace {
   std::size_t a, b;
   Eigen::Vector2d area;
   Eigen::Vector2d midpoint;
+  Eigen::Vector2d edge;
+};
+
+// Two block sides joined periodically: each point of side a, moved by the translation between the
+// sides, is a point of side b (patches as DualMesh2d::patch).
+struct PeriodicPair {
+  int patch_a, patch_b;
 };
 
 // The outward boundary area of `node` on `patch`.
@@ -52,8 +64,8 @@ struct BoundaryFace {
 
 class DualMesh2d {
  public:
-  explicit DualMesh2d(const StructuredBlock& block);  // planar block (nk = 1), right-handed
-  explicit DualMesh2d(const std::vector<StructuredBlock>& blocks);
+  explicit DualMesh2d(const StructuredBlock& block, const std::vector<PeriodicPair>& periodic = {});  // planar block (nk = 1), right-handed
+  explicit DualMesh2d(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic = {});
 
   std::size_t nodes() const { return x_.size(); }
   const Eigen::Vector2d& point(std::size_t n) const { return x_[n]; }
@@ -73,6 +85,8 @@ class DualMesh2d {
   std::string describe(std::size_t n) const;
   // Nodes shared by two block points or more (interfaces, seams).
   std::size_t shared_nodes() const { return shared_nodes_; }
+  // The translation from side a to side b of each periodic pair.
+  const std::vector<Eigen::Vector2d>& periods() const { return periods_; }
 
   // Patches: 4 per block, patch = 4 b + side. A patch of an interface or seam has no faces.
   int patch_count() const { return 4 * block_count(); }
@@ -105,8 +119,18 @@ class DualMesh2d {
     std::string name;
     int ni, nj;
     std::vector<std::size_t> node;  // of point (i, j): node[i + ni j]
+    std::vector<Eigen::Vector2d> x;  // the block's own points
   };
-  void merge_points(const std::vector<StructuredBlock>& blocks);
+  struct Neighbour {
+    std::size_t node;
+    Eigen::Vector2d offset;  // from the node to this neighbour (an edge vector)
+  };
+  const Eigen::Vector2d& local(int b, int i, int j) const {
+    const BlockNodes& bn = blocks_[static_cast<std::size_t>(b)];
+    return bn.x[static_cast<std::size_t>(i) + static_cast<std::size_t>(bn.ni) * static_cast<std::size_t>(j)];
+  }
+  Eigen::Vector2d offset_to(std::size_t n, std::size_t m) const;  // edge vector n -> m of neighbours
+  void merge_points(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic);
   void build_duals();
   void build_gradients();
   void add_metric_stencil(int b, int i, int j, bool second_order_boundary, std::vector<std::pair<std::size_t, Eigen::Vector2d>>& w) const;
@@ -114,9 +138,8 @@ class DualMesh2d {
   // The continuation of the owner block's grid line from node n across a joined side, direction
   // 0..3 = -i, +i, -j, +j; kNone on the domain's boundary.
   std::size_t across(std::size_t n, int direction) const;
-  void find_across(const std::vector<std::vector<std::size_t>>& neighbours);
-  void add_least_squares_stencil(std::size_t n, const std::vector<std::vector<std::size_t>>& neighbours,
-                                 std::vector<std::pair<std::size_t, Eigen::Vector2d>>& w) const;
+  void find_across();
+  void add_least_squares_stencil(std::size_t n, std::vector<std::pair<std::size_t, Eigen::Vector2d>>& w) const;
 
   std::vector<BlockNodes> blocks_;
   std::vector<Eigen::Vector2d> x_;
@@ -128,6 +151,8 @@ class DualMesh2d {
   std::vector<int> multiplicity_;                     // how many block points share the node
   std::size_t shared_nodes_ = 0;
   std::unordered_map<std::uint64_t, std::size_t> across_;  // 4 n + direction -> node
+  std::vector<std::vector<Neighbour>> neighbours_;        // edge neighbours of each node
+  std::vector<Eigen::Vector2d> periods_;
   // Gradient stencils of all nodes (CSR): grad_n = sum_e w_e phi[col_e].
   std::vector<std::size_t> grad_start_, grad_col_;
   std::vector<Eigen::Vector2d> grad_weight_;

@@ -102,7 +102,7 @@ samples:
 YAML
 run_towtank run "$dir/two_blocks.yaml" --output "$dir/mb"
 check "a two-block channel runs with exit 0" rc 0
-check "it reports the joined sides" says "upstream.imax            joined (interface or seam)"
+check "it reports the joined sides" says "upstream.imax            joined (interface, seam or periodic)"
 check "it reports 9 nodes shared by the blocks" says "2 blocks, 225 nodes (9 shared by blocks)"
 check "the straight-line sample has 31 points" test "$(wc -l <"$dir/mb/samples/axis.csv")" = 32
 check "the grid-line sample of the second block has 9 points" test "$(wc -l <"$dir/mb/samples/outlet_line.csv")" = 10
@@ -121,6 +121,34 @@ check "a bare side on two blocks asks for the block" says "this grid has 2 block
 sed 's/to: \[3, 0.5, 0\]/to: [4, 0.5, 0]/' "$dir/two_blocks.yaml" >"$dir/line_out.yaml"
 run_towtank run "$dir/line_out.yaml" --output "$dir/mb5"
 check "a line sample leaving the grid is refused before the run" bash -c "grep -q 'lies outside the grid' '$dir/out' && ! test -e '$dir/mb5/residuals.csv'"
+
+# A periodic channel driven by a body force: Poiseuille's profile u = G Re y (1 - y) / 2 (peak 1).
+cat >"$dir/periodic.yaml" <<'YAML'
+case: {name: periodic_channel}
+grids:
+  - name: channel
+    generate: {kind: box, x_min: 0, x_max: 2, ni: 9, y_min: 0, y_max: 1, nj: 17, nk: 1}
+flow: {reynolds: 10, body_force: [0.8, 0, 0]}
+boundaries:
+  - {side: imin, type: periodic, partner: imax}
+time: {step: 0.05, end: 100}
+solver: {steady_tolerance: 1.0e-7, progress_every: 1000}
+samples:
+  - {name: profile, i: 4}
+YAML
+run_towtank run "$dir/periodic.yaml" --output "$dir/periodic"
+check "a periodic channel runs with exit 0" rc 0
+check "it says which sides are periodic, with the period" says "periodic: a pair of sides joined with the period (2, 0)"
+check "it reports imin and imax as joined" says "channel.imin             joined (interface, seam or periodic)"
+check "it reaches a steady state" says "steady: max |dv/dt|"
+check "the body force gives Poiseuille's peak u = 1 at y = 0.5 (to 1e-3)" awk -F, 'NR == 10 { exit !($2 == 0.5 && $3 > 0.999 && $3 < 1.001) }' "$dir/periodic/samples/profile.csv"
+sed 's/x_max: 2, ni: 9/x_max: 2, ni: 9/; s/partner: imax/partner: jmax/' "$dir/periodic.yaml" >"$dir/periodic_bad.yaml"
+run_towtank run "$dir/periodic_bad.yaml" --output "$dir/periodic_bad"
+check "periodic sides that do not match exit 2" rc 2
+check "... naming the case file and both sides" says "periodic_bad.yaml: the grid: periodic sides channel.imin and channel.jmax: they have 17 and 9 points"
+sed 's/partner: imax/partner: imin/' "$dir/periodic.yaml" >"$dir/periodic_self.yaml"
+run_towtank run "$dir/periodic_self.yaml" --output "$dir/periodic_self"
+check "a side periodic with itself is refused with the line" says "periodic_self.yaml:7:43: boundaries[0].partner: a side cannot be periodic with itself"
 
 sed 's/nk: 2}/nk: 5}/' "$dir/cavity.yaml" >"$dir/thick.yaml"
 run_towtank run "$dir/thick.yaml" --output "$dir/out4"
