@@ -11,6 +11,7 @@ find_package(nanoflann REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(muparser REQUIRED)  # case-file expressions (inlet profiles as functions of x, y, t)
 
 # hypre ships neither a CMake config nor a pkg-config file on Debian 12.
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)

@@ -16,7 +16,7 @@ SANITIZE=${SANITIZE:-OFF}
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libboost-dev libnanoflann-dev
-  libspdlog-dev catch2 libhypre-dev libyaml-cpp-dev libcli11-dev
+  libspdlog-dev catch2 libhypre-dev libyaml-cpp-dev libcli11-dev libmuparser-dev
   python3 python3-vtk9 gnuplot-nox
 )
 

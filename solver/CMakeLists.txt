@@ -39,13 +39,14 @@ target_sources(towtank_solver PRIVATE
   linear/sparse_matrix.cpp
   linear/hypre_solver.cpp
   mesh/dual_mesh_2d.cpp
+  flow/field_expression.cpp
   flow/incompressible_flow_2d.cpp
   flow/wall_forces.cpp
   flow/point_probes.cpp
   flow/flow_case.cpp
   cli/run_command.cpp
 )
-target_link_libraries(towtank_solver PUBLIC towtank::hypre MPI::MPI_CXX)
+target_link_libraries(towtank_solver PUBLIC towtank::hypre MPI::MPI_CXX PRIVATE muparser::muparser)
 
 # Connectivity: the backends (daemon over the protocol, in-process engine, replay) and the
 # motion driver that plays prescribed motions through them.

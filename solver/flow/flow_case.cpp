@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "shared/error.hpp"
+#include "solver/flow/field_expression.hpp"
 
 namespace towtank {
 
@@ -52,6 +53,13 @@ BoundaryCondition2d parabolic_inlet(const Eigen::Vector2d& peak, const std::pair
   });
 }
 
+// u(x, y, t) and v(x, y, t) from the entry's expressions (v = 0 when not given).
+BoundaryCondition2d function_inlet(const config::Section& b) {
+  if (!b.has("u")) b.fail("profile", "a function inlet needs `u` (and `v`, 0 when left out) as functions of x, y, t");
+  const FieldExpression u(b.get_text("u")), v(b.has("v") ? b.get_text("v") : std::string("0"));
+  return BoundaryCondition2d::inlet_in_time([u, v](const Eigen::Vector2d& x, double t) { return Eigen::Vector2d(u(x.x(), x.y(), t), v(x.x(), x.y(), t)); });
+}
+
 bool has_faces(const DualMesh2d& mesh, int patch) {
   for (const BoundaryFace& e : mesh.boundary_faces())
     if (e.patch == patch) return true;
@@ -70,9 +78,13 @@ config::SectionSpec boundary_spec() {
   s.variants["wall"] = {"no-slip wall moving with `velocity` (a lid, a moving wall)",
                         {vector3("velocity", "wall velocity (U0); z ignored in 2D").with_default(Eigen::Vector3d(0, 0, 0))}};
   s.variants["inlet"] = {"velocity inlet",
-                         {vector3("velocity", "inflow velocity (U0); the peak of a parabolic profile").required(),
-                          choice("profile", {"uniform", "parabolic"}, "uniform, or parabolic between the side's end points (zero there, `velocity` midway)")
-                              .with_default(std::string("uniform"))}};
+                         {vector3("velocity", "inflow velocity (U0); the peak of a parabolic profile (uniform and parabolic profiles need it)"),
+                          choice("profile", {"uniform", "parabolic", "function"},
+                                 "uniform, parabolic between the side's end points (zero there, `velocity` midway), or `u` and `v` as functions")
+                              .with_default(std::string("uniform")),
+                          text("u", "profile function: u(x, y, t), e.g. '6 * y * (4.1 - y) / 4.1^2 * sin(_pi * t / 8)' (muparser: + - * / ^, sin cos exp sqrt ..., _pi)")
+                              .rule(FieldExpression::problem),
+                          text("v", "profile function: v(x, y, t) (default 0)").rule(FieldExpression::problem)}};
   s.variants["outlet"] = {"fixed pressure, zero-gradient velocity", {real("pressure", "outlet pressure").with_default(0.0)}};
   s.variants["slip"] = {"no flux and no shear: a symmetry plane or slip wall", {}};
   s.variants["far_field"] = {"free stream: its velocity where it enters, an outlet at `pressure` where it leaves",
@@ -198,6 +210,8 @@ std::vector<BoundaryCondition2d> boundary_conditions(const config::Section& c, c
     else if (type == "slip") bc = BoundaryCondition2d::slip();
     else if (type == "far_field") bc = BoundaryCondition2d::far_field(b.get_vector("velocity").head<2>(), b.get_real("pressure"));
     else if (type == "wall") bc = BoundaryCondition2d::wall(b.get_vector("velocity").head<2>());
+    else if (b.get_text("profile") == "function") bc = function_inlet(b);
+    else if (!b.has("velocity")) b.fail("profile", "a " + b.get_text("profile") + " inlet needs `velocity`");
     else if (b.get_text("profile") == "uniform") bc = BoundaryCondition2d::inlet(Eigen::Vector2d(b.get_vector("velocity").head<2>()));
     else bc = parabolic_inlet(b.get_vector("velocity").head<2>(), mesh.patch_ends(patch));
   }

@@ -60,7 +60,7 @@ IncompressibleFlow2d::IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<B
     if (part_->owns(mesh_.faces()[f].a) || part_->owns(mesh_.faces()[f].b)) local_faces_.push_back(f);
   for (std::size_t k = 0; k < n; ++k) total_volume_ += mesh_.volume(k);
   classify_nodes();
-  apply_velocity_conditions(0, n);
+  apply_velocity_conditions(0, n, 0.0);
   u_old_ = u_prev_ = u_;
   v_old_ = v_prev_ = v_;
 }
@@ -110,10 +110,10 @@ Eigen::Vector2d IncompressibleFlow2d::project(std::size_t k, const Eigen::Vector
   return v - slip_normal_[k] * slip_normal_[k].dot(v);
 }
 
-void IncompressibleFlow2d::apply_velocity_conditions(std::size_t first, std::size_t last) {
+void IncompressibleFlow2d::apply_velocity_conditions(std::size_t first, std::size_t last, double t) {
   for (std::size_t k = first; k < last; ++k) {
     if (velocity_patch_[k] >= 0) {
-      const Eigen::Vector2d w = patches_[static_cast<std::size_t>(velocity_patch_[k])].velocity_of(mesh_.point(k));
+      const Eigen::Vector2d w = patches_[static_cast<std::size_t>(velocity_patch_[k])].velocity_of(mesh_.point(k), t);
       u_[k] = w.x();
       v_[k] = w.y();
     } else if (!slip_normal_[k].isZero()) {
@@ -127,7 +127,7 @@ void IncompressibleFlow2d::apply_velocity_conditions(std::size_t first, std::siz
     const BoundaryFace& f = faces[e];
     const BoundaryCondition2d& bc = patches_[static_cast<std::size_t>(f.patch)];
     if (bc.kind == Kind::Slip) flux_b_[e] = 0;
-    else if (boundary_face_given(f)) flux_b_[e] = f.area.dot(bc.velocity_of(mesh_.point(f.node)));
+    else if (boundary_face_given(f)) flux_b_[e] = f.area.dot(bc.velocity_of(mesh_.point(f.node), t));
     else flux_b_[e] = f.area.dot(Eigen::Vector2d(u_[f.node], v_[f.node]));
   }
 }
@@ -336,7 +336,7 @@ int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
       u_[k] = w.x();
       v_[k] = w.y();
     }
-  apply_velocity_conditions(lo, hi);
+  apply_velocity_conditions(lo, hi, time_ + opt_.time_step);
   part_->exchange({&u_, &v_});
   return r.iterations;
 }
@@ -418,7 +418,7 @@ void IncompressibleFlow2d::check_finite(int outer) const {
 StepReport2d IncompressibleFlow2d::step() {
   const std::size_t n = mesh_.nodes(), lo = part_->first(), hi = part_->last();
   if (steps_ == 0) {  // the face fluxes of the initial field (the same on every rank)
-    apply_velocity_conditions(0, n);
+    apply_velocity_conditions(0, n, time_);
     for (std::size_t f = 0; f < mesh_.faces().size(); ++f) {
       const DualFace& face = mesh_.faces()[f];
       flux_[f] = face.area.dot(Eigen::Vector2d(0.5 * (u_[face.a] + u_[face.b]), 0.5 * (v_[face.a] + v_[face.b])));

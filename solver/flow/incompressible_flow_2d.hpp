@@ -51,14 +51,17 @@ struct BoundaryCondition2d {
   Kind kind = Kind::Wall;
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // wall (moving lid), inlet or free-stream velocity
   double pressure = 0;                                 // outlet, far field
-  // A velocity that varies along the side (a parabolic inlet, a manufactured solution); when set
-  // it replaces `velocity`.
-  std::function<Eigen::Vector2d(const Eigen::Vector2d&)> velocity_at;
-  Eigen::Vector2d velocity_of(const Eigen::Vector2d& x) const { return velocity_at ? velocity_at(x) : velocity; }
+  // A velocity that varies along the side and in time (a parabolic inlet, a case file's
+  // functions, a manufactured solution); when set it replaces `velocity`.
+  std::function<Eigen::Vector2d(const Eigen::Vector2d&, double)> velocity_at;
+  Eigen::Vector2d velocity_of(const Eigen::Vector2d& x, double t) const { return velocity_at ? velocity_at(x, t) : velocity; }
 
   static BoundaryCondition2d wall(const Eigen::Vector2d& v = Eigen::Vector2d::Zero()) { return with(Kind::Wall, v); }
   static BoundaryCondition2d inlet(const Eigen::Vector2d& v) { return with(Kind::Inlet, v); }
   static BoundaryCondition2d inlet(std::function<Eigen::Vector2d(const Eigen::Vector2d&)> f) {
+    return inlet_in_time([f = std::move(f)](const Eigen::Vector2d& x, double) { return f(x); });
+  }
+  static BoundaryCondition2d inlet_in_time(std::function<Eigen::Vector2d(const Eigen::Vector2d&, double)> f) {
     BoundaryCondition2d b = with(Kind::Inlet, Eigen::Vector2d::Zero());
     b.velocity_at = std::move(f);
     return b;
@@ -143,7 +146,7 @@ class IncompressibleFlow2d {
  private:
   struct Momentum;  // the assembled momentum rows of one outer iteration
   void classify_nodes();
-  void apply_velocity_conditions(std::size_t first, std::size_t last);  // nodes [first, last) and their boundary faces
+  void apply_velocity_conditions(std::size_t first, std::size_t last, double t);  // nodes [first, last) and their boundary faces, at time t
   Momentum assemble_momentum(double c0, double c1, double c2, bool extrapolate);
   static double convecting(double now, double before, bool extrapolate);
   int correct_pressure(const Momentum& m, bool first);

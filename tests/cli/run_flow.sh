@@ -108,6 +108,18 @@ check "the straight-line sample has 31 points" test "$(wc -l <"$dir/mb/samples/a
 check "the grid-line sample of the second block has 9 points" test "$(wc -l <"$dir/mb/samples/outlet_line.csv")" = 10
 check "the parabolic inflow has its peak on the axis (u = 1.5 at x = 0)" awk -F, 'NR == 2 { exit !($3 > 1.4999 && $3 < 1.5001) }' "$dir/mb/samples/axis.csv"
 check "the VTK output holds both blocks" bash -c "ls '$dir/mb/fields/final' | grep -c vts | grep -qx 2"
+# The same inflow written as a function of y: the same flow.
+sed 's/velocity: \[1.5, 0, 0\], profile: parabolic}/profile: function, u: "6 * y * (1 - y)", v: "0 * t"}/' "$dir/two_blocks.yaml" >"$dir/function_inlet.yaml"
+run_towtank run "$dir/function_inlet.yaml" --output "$dir/mbf"
+check "an inlet given as a function of x, y, t runs" rc 0
+check "... and gives the parabolic inlet's flow (samples equal)" cmp "$dir/mb/samples/axis.csv" "$dir/mbf/samples/axis.csv"
+sed 's/u: "6 \* y \* (1 - y)"/u: "6 * y * (1 - z)"/' "$dir/function_inlet.yaml" >"$dir/bad_function.yaml"
+run_towtank run "$dir/bad_function.yaml" --output "$dir/mbf2"
+check "an inlet function with an unknown name exits 2" rc 2
+check "... naming the line, the expression and the variables" says "bad_function.yaml:9:62: boundaries[0].u: the expression '6 * y * (1 - z)': Unexpected token \"z\""
+sed 's/, u: "6 \* y \* (1 - y)"//' "$dir/function_inlet.yaml" >"$dir/no_u.yaml"
+run_towtank run "$dir/no_u.yaml" --output "$dir/mbf3"
+check "a function inlet without u is refused" says "a function inlet needs \`u\`"
 sed 's/side: downstream.imax, type: outlet/side: upstream.imax, type: outlet/' "$dir/two_blocks.yaml" >"$dir/joined.yaml"
 run_towtank run "$dir/joined.yaml" --output "$dir/mb2"
 check "a condition on a joined side exits 2" rc 2
