@@ -17,7 +17,7 @@ enum class Role { Interior = 0, Slip, Outlet, Velocity };
 // The momentum rows shared by both velocity components (same coefficients), with each
 // component's right-hand side without the pressure gradient.
 struct IncompressibleFlow2d::Momentum {
-  SparseMatrix matrix;
+  const SparseMatrix* matrix = nullptr;  // momentum_matrix_, refilled
   std::vector<double> diagonal;
   std::vector<double> rhs_u, rhs_v;
 };
@@ -61,6 +61,8 @@ IncompressibleFlow2d::IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<B
   for (std::size_t k = 0; k < n; ++k) total_volume_ += mesh_.volume(k);
   classify_nodes();
   apply_velocity_conditions(0, n, 0.0);
+  build_momentum_pattern();
+  build_pressure_pattern();
   u_old_ = u_prev_ = u_;
   v_old_ = v_prev_ = v_;
 }
@@ -158,7 +160,8 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
   m.diagonal.assign(n, 0.0);
   m.rhs_u.assign(n, 0.0);
   m.rhs_v.assign(n, 0.0);
-  std::vector<std::vector<std::pair<std::size_t, double>>> off(n);
+  std::vector<double>& value = momentum_matrix_.mutable_values();
+  std::fill(value.begin(), value.end(), 0.0);
   for (std::size_t k = first; k < last; ++k) {
     const double v = mesh_.volume(k);
     m.diagonal[k] = v * c0 / dt;
@@ -172,14 +175,15 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
   }
   // Both rows of each local face (a row of another rank's node is left unused).
   const auto& faces = mesh_.faces();
-  for (std::size_t f : local_faces_) {
+  for (std::size_t i = 0; i < local_faces_.size(); ++i) {
+    const std::size_t f = local_faces_[i];
     const DualFace& face = faces[f];
     const double flux = convecting(flux_[f], flux_prev_[f], extrapolate), diff = nu * alpha_[f];
     // Row a (flux leaves a) and row b (flux enters b: outgoing -flux).
     m.diagonal[face.a] += std::max(flux, 0.0) + diff;
-    off[face.a].push_back({face.b, std::min(flux, 0.0) - diff});
     m.diagonal[face.b] += std::max(-flux, 0.0) + diff;
-    off[face.b].push_back({face.a, std::min(-flux, 0.0) - diff});
+    if (momentum_off_[2 * i] != SparseMatrix::npos) value[momentum_off_[2 * i]] += std::min(flux, 0.0) - diff;
+    if (momentum_off_[2 * i + 1] != SparseMatrix::npos) value[momentum_off_[2 * i + 1]] += std::min(-flux, 0.0) - diff;
     // Deferred corrections: second-order upwind minus first-order, and non-orthogonal diffusion.
     const Eigen::Vector2d& d = face.edge;
     const Eigen::Vector2d cross = face.area - alpha_[f] * d;
@@ -202,18 +206,85 @@ IncompressibleFlow2d::Momentum IncompressibleFlow2d::assemble_momentum(double c0
     if (velocity_patch_[k] < 0)
       for (std::size_t e = mesh_.boundary_start(k); e < mesh_.boundary_start(k + 1); ++e)
         m.diagonal[k] += convecting(flux_b_[e], flux_b_prev_[e], extrapolate);
-  m.matrix.reserve(last - first);
-  for (std::size_t k = first; k < last; ++k) {
-    if (velocity_patch_[k] >= 0) {  // a velocity condition: identity row
-      m.matrix.add(static_cast<long>(k), 1.0);
-      m.matrix.end_row();
-      continue;
-    }
-    m.matrix.add(static_cast<long>(k), m.diagonal[k]);
-    for (const auto& [col, a] : off[k]) m.matrix.add(static_cast<long>(col), a);
-    m.matrix.end_row();
-  }
+  // A velocity condition's row is the identity (its off-diagonal entries were left at zero).
+  for (std::size_t k = first; k < last; ++k) value[momentum_diagonal_[k - first]] = velocity_patch_[k] >= 0 ? 1.0 : m.diagonal[k];
+  m.matrix = &momentum_matrix_;
   return m;
+}
+
+void IncompressibleFlow2d::build_momentum_pattern() {
+  const std::size_t lo = part_->first(), hi = part_->last();
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> row(hi - lo);  // (column, slot in momentum_off_)
+  for (std::size_t i = 0; i < local_faces_.size(); ++i) {
+    const DualFace& f = mesh_.faces()[local_faces_[i]];
+    if (part_->owns(f.a) && velocity_patch_[f.a] < 0) row[f.a - lo].push_back({f.b, 2 * i});
+    if (part_->owns(f.b) && velocity_patch_[f.b] < 0) row[f.b - lo].push_back({f.a, 2 * i + 1});
+  }
+  momentum_off_.assign(2 * local_faces_.size(), SparseMatrix::npos);
+  momentum_diagonal_.clear();
+  momentum_matrix_.clear();
+  momentum_matrix_.reserve(hi - lo);
+  std::size_t entry = 0;
+  for (std::size_t k = lo; k < hi; ++k) {
+    momentum_matrix_.add(static_cast<long>(k), 0.0);
+    momentum_diagonal_.push_back(entry++);
+    for (const auto& [col, slot] : row[k - lo]) {
+      momentum_matrix_.add(static_cast<long>(col), 0.0);
+      momentum_off_[slot] = entry++;
+    }
+    momentum_matrix_.end_row();
+  }
+}
+
+// The Rhie-Chow flux's terms (the coefficients in the comment of correct_pressure) with their
+// geometric parts, and the pressure rows' pattern with each term's entry in them.
+void IncompressibleFlow2d::build_pressure_pattern() {
+  const std::size_t lo = part_->first(), hi = part_->last();
+  const auto& faces = mesh_.faces();
+  term_start_.assign(1, 0);
+  terms_.clear();
+  for (std::size_t f : local_faces_) {
+    const DualFace& face = faces[f];
+    const double alpha = alpha_[f];
+    const Eigen::Vector2d& d = face.edge;
+    terms_.push_back({face.b, -alpha, 0.0, SparseMatrix::npos});
+    terms_.push_back({face.a, alpha, 0.0, SparseMatrix::npos});
+    for (std::size_t end : {face.a, face.b})
+      for (const auto& [node, w] : gradient_stencils_[end]) {
+        // smoothing + D_f alpha d . avg(G p); velocity S . avg(-D P G p), P the slip projection
+        const double b = velocity_patch_[end] < 0 ? -0.5 * project(end, face.area).dot(w) : 0.0;
+        terms_.push_back({node, 0.5 * alpha * d.dot(w), b, end});
+      }
+    term_start_.push_back(terms_.size());
+  }
+  term_value_.assign(terms_.size(), 0.0);
+  // Rows: a row gets -c of each term of its faces where flux leaves it (a), +c where it enters (b).
+  std::vector<std::vector<std::size_t>> faces_of(hi - lo);
+  for (std::size_t i = 0; i < local_faces_.size(); ++i)
+    for (std::size_t end : {faces[local_faces_[i]].a, faces[local_faces_[i]].b})
+      if (part_->owns(end)) faces_of[end - lo].push_back(i);
+  pressure_matrix_.clear();
+  pressure_matrix_.reserve(hi - lo, 25);
+  for (std::size_t k = lo; k < hi; ++k) {
+    if (pressure_fixed_[k]) pressure_matrix_.add(static_cast<long>(k), 0.0);
+    else
+      for (std::size_t i : faces_of[k - lo])
+        for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t)
+          if (!pressure_fixed_[terms_[t].node]) pressure_matrix_.add(static_cast<long>(terms_[t].node), 0.0);
+    pressure_matrix_.end_row();
+  }
+  term_entry_.assign(2 * terms_.size(), SparseMatrix::npos);
+  fixed_terms_.clear();
+  for (std::size_t i = 0; i < local_faces_.size(); ++i) {
+    const DualFace& face = faces[local_faces_[i]];
+    for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t)
+      for (int side = 0; side < 2; ++side) {
+        const std::size_t row = side == 0 ? face.a : face.b;
+        if (!part_->owns(row) || pressure_fixed_[row]) continue;
+        if (pressure_fixed_[terms_[t].node]) fixed_terms_.push_back({row, t, side == 0 ? -1.0 : 1.0});  // known values go to the right
+        else term_entry_[2 * t + static_cast<std::size_t>(side)] = pressure_matrix_.find(row - lo, static_cast<long>(terms_[t].node));
+      }
+  }
 }
 
 // One PISO pressure correction. With the node gradient G (mesh.gradient, exact for linear
@@ -229,7 +300,8 @@ int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
   const auto& faces = mesh_.faces();
   std::vector<double> hu(n, 0.0), hv(n, 0.0);
   {
-    const auto& rs = m.matrix.row_start();
+    const SparseMatrix& a = *m.matrix;
+    const auto& rs = a.row_start();
     for (std::size_t k = lo; k < hi; ++k) {
       d_[k] = mesh_.volume(k) / m.diagonal[k];
       if (velocity_patch_[k] >= 0) {
@@ -238,10 +310,10 @@ int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
       }
       double off_u = 0, off_v = 0;
       for (std::size_t e = rs[k - lo]; e < rs[k - lo + 1]; ++e) {
-        const auto col = static_cast<std::size_t>(m.matrix.cols()[e]);
+        const auto col = static_cast<std::size_t>(a.cols()[e]);
         if (col == k) continue;
-        off_u += m.matrix.values()[e] * u_[col];
-        off_v += m.matrix.values()[e] * v_[col];
+        off_u += a.values()[e] * u_[col];
+        off_v += a.values()[e] * v_[col];
       }
       const Eigen::Vector2d h = project(k, Eigen::Vector2d(m.rhs_u[k] - off_u, m.rhs_v[k] - off_v) / m.diagonal[k]);
       hu[k] = h.x();
@@ -250,44 +322,37 @@ int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
   }
   part_->exchange({&hu, &hv});
   if (first) part_->exchange({&d_});
-  const auto& grad = gradient_stencils_;
-  // F_f = predicted_f + sum_m c_f(m) p_m. The coefficients depend on D, fixed within a step:
-  // the correctors after the first reuse them, the matrix and its AMG hierarchy.
+  // F_f = predicted_f + sum_t c_t p_t (build_pressure_pattern).
   std::vector<double> predicted(faces.size(), 0.0);
   for (std::size_t f : local_faces_) {
     const DualFace& face = faces[f];
     predicted[f] = face.area.dot(Eigen::Vector2d(0.5 * (hu[face.a] + hu[face.b]), 0.5 * (hv[face.a] + hv[face.b])));
   }
-  auto& c = face_coefficients_;
-  if (first) c.assign(faces.size(), {});
-  for (std::size_t f : local_faces_) {
-    if (!first) break;
-    const DualFace& face = faces[f];
-    const double df = face_d(face.a, face.b);
-    const Eigen::Vector2d& d = face.edge;
-    auto& cf = c[f];
-    cf.push_back({face.b, -df * alpha_[f]});
-    cf.push_back({face.a, df * alpha_[f]});
-    for (std::size_t end : {face.a, face.b})
-      for (const auto& [node, w] : grad[end]) {
-        double coeff = 0.5 * df * alpha_[f] * d.dot(w);                       // smoothing: + D alpha d . avg(G p)
-        if (velocity_patch_[end] < 0) coeff -= 0.5 * d_[end] * project(end, face.area).dot(w);  // S . avg(-D P G p), P the slip projection
-        cf.push_back({node, coeff});
+  // c_t = D_f a_t + D_end b_t: D is fixed within a step, so the correctors after the first
+  // reuse the values, the matrix and its AMG hierarchy.
+  SparseMatrix& a = pressure_matrix_;
+  if (first) {
+    std::vector<double>& value = a.mutable_values();
+    std::fill(value.begin(), value.end(), 0.0);
+    for (std::size_t k = lo; k < hi; ++k)
+      if (pressure_fixed_[k]) value[a.row_start()[k - lo]] = 1.0;
+    for (std::size_t i = 0; i < local_faces_.size(); ++i) {
+      const DualFace& face = faces[local_faces_[i]];
+      const double df = face_d(face.a, face.b);
+      for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t) {
+        const FaceTerm& term = terms_[t];
+        const double c = df * term.a + (term.end == SparseMatrix::npos ? 0.0 : d_[term.end] * term.b);
+        term_value_[t] = c;
+        if (term_entry_[2 * t] != SparseMatrix::npos) value[term_entry_[2 * t]] -= c;
+        if (term_entry_[2 * t + 1] != SparseMatrix::npos) value[term_entry_[2 * t + 1]] += c;
       }
+    }
   }
-  // Row k: -sum_f sign sum_m c_f(m) p_m = sum_f sign predicted_f + sum_b F_b (sign +1 out of k).
+  // Row k: -sum_f sign sum_t c_t p_t = sum_f sign predicted_f + sum_b F_b (sign +1 out of k).
   std::vector<double> rhs(n, 0.0);
   for (std::size_t f : local_faces_) {
     rhs[faces[f].a] += predicted[f];
     rhs[faces[f].b] -= predicted[f];
-  }
-  std::vector<std::vector<std::pair<std::size_t, double>>> row(first ? n : 0);
-  for (std::size_t f : local_faces_) {
-    if (!first) break;
-    for (const auto& [node, coeff] : c[f]) {
-      if (part_->owns(faces[f].a)) row[faces[f].a].push_back({node, -coeff});
-      if (part_->owns(faces[f].b)) row[faces[f].b].push_back({node, coeff});
-    }
   }
   for (std::size_t k = lo; k < hi; ++k) rhs[k] += boundary_outflow(k);
   if (closed_) {
@@ -298,35 +363,17 @@ int IncompressibleFlow2d::correct_pressure(const Momentum& m, bool first) {
     imbalance = part_->sum(imbalance);
     for (std::size_t k = lo; k < hi; ++k) rhs[k] -= imbalance * mesh_.volume(k) / total_volume_;
   }
-  SparseMatrix& a = pressure_matrix_;
-  if (first) {
-    a.clear();
-    a.reserve(hi - lo, 25);
-    fixed_coupling_.assign(n, {});
-    for (std::size_t k = lo; k < hi; ++k) {
-      if (pressure_fixed_[k]) {
-        a.add(static_cast<long>(k), 1.0);
-        a.end_row();
-        continue;
-      }
-      for (const auto& [col, coeff] : row[k]) {
-        if (pressure_fixed_[col]) fixed_coupling_[k].push_back({col, coeff});  // known values go to the right
-        else a.add(static_cast<long>(col), coeff);
-      }
-      a.end_row();
-    }
-  }
-  for (std::size_t k = lo; k < hi; ++k) {
+  for (std::size_t k = lo; k < hi; ++k)
     if (pressure_fixed_[k]) rhs[k] = p_[k];
-    for (const auto& [col, coeff] : fixed_coupling_[k]) rhs[k] -= coeff * p_[col];
-  }
+  for (const FixedTerm& ft : fixed_terms_) rhs[ft.row] -= ft.sign * term_value_[ft.term] * p_[terms_[ft.term].node];
   std::vector<double> p_own = owned_part(p_);
   const LinearSolveReport r = solve(pressure_solver_, a, owned_part(rhs), p_own, first, "pressure");
   set_owned_part(p_, p_own);
   part_->exchange({&p_});
-  for (std::size_t f : local_faces_) {
+  for (std::size_t i = 0; i < local_faces_.size(); ++i) {
+    const std::size_t f = local_faces_[i];
     flux_[f] = predicted[f];
-    for (const auto& [node, coeff] : c[f]) flux_[f] += coeff * p_[node];
+    for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t) flux_[f] += term_value_[t] * p_[terms_[t].node];
   }
   std::vector<Eigen::Vector2d> grad_new;
   mesh_.gradient(p_, part_->near(), grad_new);
@@ -446,8 +493,8 @@ StepReport2d IncompressibleFlow2d::step() {
       bv[k - lo] = m.rhs_v[k] - mesh_.volume(k) * grad_p[k].y();
     }
     std::vector<double> u_own = owned_part(u_), v_own = owned_part(v_);
-    report.momentum_iterations += solve(momentum_solver_, m.matrix, bu, u_own, true, "u-momentum").iterations;
-    report.momentum_iterations += solve(momentum_solver_, m.matrix, bv, v_own, false, "v-momentum").iterations;
+    report.momentum_iterations += solve(momentum_solver_, *m.matrix, bu, u_own, true, "u-momentum").iterations;
+    report.momentum_iterations += solve(momentum_solver_, *m.matrix, bv, v_own, false, "v-momentum").iterations;
     set_owned_part(u_, u_own);
     set_owned_part(v_, v_own);
     part_->exchange({&u_, &v_});

@@ -184,8 +184,27 @@ class IncompressibleFlow2d {
   std::vector<char> pressure_fixed_;
   bool closed_ = false;  // no outlet: the pressure level is fixed at node 0
   std::vector<double> d_;                             // V / a_P of the last momentum assembly
-  std::vector<std::vector<std::pair<std::size_t, double>>> face_coefficients_;  // F_f = predicted + sum c p
-  std::vector<std::vector<std::pair<std::size_t, double>>> fixed_coupling_;     // row terms on fixed pressures
+  // The matrices' patterns never change: they are built once, and each step refills their values.
+  void build_momentum_pattern();
+  void build_pressure_pattern();
+  SparseMatrix momentum_matrix_;
+  std::vector<std::size_t> momentum_diagonal_;  // entry of each owned row's diagonal
+  std::vector<std::size_t> momentum_off_;       // per local face: entry of b in row a, of a in row b (npos: not a solved row)
+  // F_f = predicted_f + sum_t c_t p_(node_t) over the face's terms, c_t = D_f a_t + D_(end_t) b_t.
+  struct FaceTerm {
+    std::size_t node;
+    double a, b;
+    std::size_t end;  // the face end whose D multiplies b
+  };
+  std::vector<std::size_t> term_start_;  // per local face
+  std::vector<FaceTerm> terms_;
+  std::vector<double> term_value_;                // c_t of this step
+  std::vector<std::size_t> term_entry_;           // per term: its entry in row a, then in row b (npos: none)
+  struct FixedTerm {
+    std::size_t row, term;
+    double sign;
+  };
+  std::vector<FixedTerm> fixed_terms_;            // terms on fixed pressures: to the right-hand side
   SparseMatrix pressure_matrix_;
   HypreSolver momentum_solver_, pressure_solver_;
   std::function<Eigen::Vector2d(const Eigen::Vector2d&, double)> source_;

@@ -12,6 +12,12 @@ void SparseMatrix::add(long col, double value) {
   vals_.push_back(value);
 }
 
+std::size_t SparseMatrix::find(std::size_t row, long col) const {
+  for (std::size_t e = row_start_[row]; e < row_start_[row + 1]; ++e)
+    if (cols_[e] == col) return e;
+  return npos;
+}
+
 std::vector<double> SparseMatrix::multiply(const std::vector<double>& x) const {
   std::vector<double> y(rows(), 0.0);
   for (std::size_t r = 0; r < rows(); ++r)

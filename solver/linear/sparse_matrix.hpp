@@ -28,6 +28,11 @@ class SparseMatrix {
   const std::vector<std::size_t>& row_start() const { return row_start_; }
   const std::vector<long>& cols() const { return cols_; }
   const std::vector<double>& values() const { return vals_; }
+  // The values, to refill a matrix whose pattern stays (entry e of row r is row_start()[r] + ...).
+  std::vector<double>& mutable_values() { return vals_; }
+  // The entry of `col` in row `row`, or npos.
+  std::size_t find(std::size_t row, long col) const;
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   // y = A x (for tests and residuals).
   std::vector<double> multiply(const std::vector<double>& x) const;
 
