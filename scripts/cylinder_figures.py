@@ -7,6 +7,8 @@ usage:
   cylinder_figures.py shedding RUN --from T         Strouhal number (lift zero crossings), mean and
                                                     amplitude of c_D and c_L over whole periods after T, and
                                                     the pressure difference half a period after the last lift maximum
+  cylinder_figures.py pulse RUN --scale S             DFG 2D-3: the largest c_D and c_L and their times, and the
+                                                    pressure difference at the end; times divided by S (10: in seconds)
   cylinder_figures.py convergence F1 F2 F3          observed order, Richardson extrapolation and the
                                                     fine-grid convergence index (Roache; refinement ratio 2)
                                                     of values on the coarse, medium and fine grids
@@ -91,6 +93,19 @@ def shedding(run, start):
     print(f"delta_p_half_period_after_lift_max = {dp[0] + w * (dp[1] - dp[0]):.6f}")
 
 
+def pulse(run, scale):
+    forces = table(f"{run}/forces.csv")
+    t, cd, cl = forces["time"], forces["cx"], forces["cy"]
+    k = max(range(len(t)), key=lambda i: cd[i])
+    print(f"c_D_max = {cd[k]:.6f}")
+    print(f"t_c_D_max = {t[k] / scale:.6f}")
+    k = max(range(len(t)), key=lambda i: cl[i])
+    print(f"c_L_max = {cl[k]:.6f}")
+    print(f"t_c_L_max = {t[k] / scale:.6f}")
+    probes = table(f"{run}/probes.csv")
+    print(f"delta_p_end = {probes['front_p'][-1] - probes['rear_p'][-1]:.6f}")
+
+
 def convergence(f1, f2, f3):
     """f1 coarse, f2 medium, f3 fine; refinement ratio 2."""
     e21, e32 = f2 - f1, f3 - f2
@@ -112,6 +127,8 @@ def main():
         steady(sys.argv[2], rear)
     elif mode == "shedding":
         shedding(sys.argv[2], float(sys.argv[sys.argv.index("--from") + 1]))
+    elif mode == "pulse":
+        pulse(sys.argv[2], float(sys.argv[sys.argv.index("--scale") + 1]) if "--scale" in sys.argv else 1.0)
     elif mode == "convergence":
         convergence(*(float(v) for v in sys.argv[2:5]))
     else:

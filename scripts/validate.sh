@@ -8,6 +8,7 @@
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
 #                                     far field at 20 D as their domain (RADIUS=50: at 50 D)
 #   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding)
+#   scripts/validate.sh dfg_2d3       DFG 2D-3 (inflow 1.5 sin(pi t / 8): a case-file function) on two grids
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -206,6 +207,37 @@ GP
   echo "plot: $out/dfg_2d2.png"
 }
 
+dfg_2d3() {
+  local out=validation/dfg_2d3
+  three_grids cases/dfg_2d3/case.yaml "$out" \
+    "kind: dfg_channel, quarter: 16, radial: 13, wall_spacing: 0.02, wake: 49" \
+    "kind: dfg_channel, quarter: 32, radial: 25, wall_spacing: 0.01, wake: 97"
+  for g in 1 2; do /usr/bin/python3 scripts/cylinder_figures.py pulse "$out/g$g" --scale 10 >"$out/g$g/figures.txt"; done
+  {
+    echo "# DFG 2D-3, inflow 1.5 sin(pi t_s / 8); grids g1 g2 (quarter 16, 32); times in seconds (t_s = t / 10)"
+    for key in c_D_max t_c_D_max c_L_max t_c_L_max delta_p_end; do
+      echo "$key: $(figure "$out/g1/figures.txt" $key) $(figure "$out/g2/figures.txt" $key)"
+    done
+    versus "c_D max" "$(figure "$out/g2/figures.txt" c_D_max)" 2.950921575
+    versus "t(c_D max)" "$(figure "$out/g2/figures.txt" t_c_D_max)" 3.93625
+  } | tee "$out/summary.txt"
+  gnuplot <<GP
+set terminal pngcairo size 1100,450
+set output '$out/dfg_2d3.png'
+set datafile separator ','
+set multiplot layout 1,2 title 'DFG 2D-3 (inflow 1.5 sin(pi t / 8)), five point-matched blocks: towtank on two grids'
+set grid
+set xlabel 't (s)'; set ylabel 'c_D'
+set arrow from 3.93625, graph 0 to 3.93625, graph 1 nohead dt 2
+plot for [g=1:2] '$out/g'.g.'/forces.csv' using (\$2 / 10):7 with lines lw 2 title 'grid '.g, 2.950921575 with lines dt 2 title 'reference max 2.9509'
+unset arrow
+set ylabel 'c_L'
+plot for [g=1:2] '$out/g'.g.'/forces.csv' using (\$2 / 10):8 with lines lw 2 title 'grid '.g
+unset multiplot
+GP
+  echo "plot: $out/dfg_2d3.png"
+}
+
 cylinder_shedding() {
   local out=validation/cylinder_re100
   three_grids cases/cylinder_re100/case.yaml "$out" \
@@ -243,5 +275,6 @@ case "$name" in
   dfg_2d2) dfg_2d2 ;;
   cylinder) cylinder ;;
   cylinder_shedding) cylinder_shedding ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder | cylinder_shedding" >&2; exit 2 ;;
+  dfg_2d3) dfg_2d3 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | dfg_2d3 | cylinder | cylinder_shedding" >&2; exit 2 ;;
 esac
