@@ -314,6 +314,7 @@ int run_flow(const RunArgs& a) {
     }
   } catch (const DivergenceError& e) {
     history.close();
+    if (!root) return 1;  // every rank stopped at the same point; rank 0 says where
     spdlog::error("{} The residual history is in {}.{}", e.what(), (r.output / "residuals.csv").string(),
                   last_checkpoint > 0 ? " The last good checkpoint is " + checkpoint.string() + " (step " + std::to_string(last_checkpoint) + ")." : "");
     return 1;
