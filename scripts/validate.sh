@@ -7,7 +7,7 @@
 #   scripts/validate.sh dfg_2d2       DFG 2D-2 (Re 100, periodic) on three five-block grids
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
 #                                     far field at 20 D as their domain (RADIUS=50: at 50 D)
-#   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding)
+#   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding), far field at 50 D (RADIUS=25: 25 D)
 #   scripts/validate.sh dfg_2d3       DFG 2D-3 (inflow 1.5 sin(pi t / 8): a case-file function) on two grids
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
 set -euo pipefail
@@ -239,14 +239,16 @@ GP
 }
 
 cylinder_shedding() {
-  local out=validation/cylinder_re100
+  # Far field at 50 D; RADIUS=25 at the sides of Wu & Shu's 50 D square (their Re 100 domain).
+  local radius=${RADIUS:-50} out=validation/cylinder_re100 n=(49 97 193)
+  [ "$radius" = 50 ] || out=validation/cylinder_re100_r$radius n=(45 89 177)
   three_grids cases/cylinder_re100/case.yaml "$out" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: 50, ni: 49, nj: 65, nk: 1, wall_spacing: 0.02" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: 50, ni: 97, nj: 129, nk: 1, wall_spacing: 0.01" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: 50, ni: 193, nj: 257, nk: 1, wall_spacing: 0.005"
+    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[0]}, nj: 65, nk: 1, wall_spacing: 0.02" \
+    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[1]}, nj: 129, nk: 1, wall_spacing: 0.01" \
+    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[2]}, nj: 257, nk: 1, wall_spacing: 0.005"
   for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py shedding "$out/g$g" --from 75 >"$out/g$g/figures.txt"; done
   {
-    echo "# unbounded cylinder, Re = 100; statistics over whole lift periods after t = 75; grids g1 g2 g3; order, extrapolated value, GCI"
+    echo "# unbounded cylinder, Re = 100, far field at $radius D; statistics over whole lift periods after t = 75; grids g1 g2 g3; order, extrapolated value, GCI"
     converge "$out" strouhal
     converge "$out" c_D_mean
     converge "$out" c_L_amplitude
