@@ -135,16 +135,26 @@ GP
   echo "plot: $out/dfg_2d1.png"
 }
 
+# The three O-grids of the unbounded cylinder (65, 129, 257 points around, first wall cell 0.02,
+# 0.01, 0.005 D) to the far field at RADIUS, with N1 N2 N3 points from the wall outwards.
+ogrids() {
+  local radius=$1 k=0 around=(65 129 257) wall=(0.02 0.01 0.005)
+  shift
+  for ni in "$@"; do
+    echo "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: $ni, nj: ${around[$k]}, nk: 1, wall_spacing: ${wall[$k]}"
+    k=$((k + 1))
+  done
+}
+
 cylinder() {
   # Wu & Shu's domain is a 40 D square (cylinder 16 D from the inlet, 20 D from the sides): the
   # O-grid's far field at 20 D matches it; RADIUS=50 gives the domain-size sensitivity (C_D 2 %
   # lower at 50 D: docs/validation.md). The radial point counts keep the wall stretching alike.
   local radius=${RADIUS:-20} out=validation/cylinder_re40 n=(43 85 169)
   [ "$radius" = 20 ] || out=validation/cylinder_re40_r$radius n=(49 97 193)
-  STEPS="0.1 0.1 0.05" three_grids cases/cylinder_re40/case.yaml "$out" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[0]}, nj: 65, nk: 1, wall_spacing: 0.02" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[1]}, nj: 129, nk: 1, wall_spacing: 0.01" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[2]}, nj: 257, nk: 1, wall_spacing: 0.005"
+  local grids
+  mapfile -t grids < <(ogrids "$radius" "${n[@]}")
+  STEPS="0.1 0.1 0.05" three_grids cases/cylinder_re40/case.yaml "$out" "${grids[@]}"
   for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py steady "$out/g$g" --rear 0.5 >"$out/g$g/figures.txt"; done
   {
     echo "# unbounded cylinder, Re = 40, far field at $radius D; grids g1 g2 g3 (65, 129, 257 points around); then order, extrapolated value, GCI of the fine grid"
@@ -242,10 +252,9 @@ cylinder_shedding() {
   # Far field at 50 D; RADIUS=25 at the sides of Wu & Shu's 50 D square (their Re 100 domain).
   local radius=${RADIUS:-50} out=validation/cylinder_re100 n=(49 97 193)
   [ "$radius" = 50 ] || out=validation/cylinder_re100_r$radius n=(45 89 177)
-  three_grids cases/cylinder_re100/case.yaml "$out" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[0]}, nj: 65, nk: 1, wall_spacing: 0.02" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[1]}, nj: 129, nk: 1, wall_spacing: 0.01" \
-    "kind: cylinder_ogrid, radius: 0.5, outer_radius: $radius, ni: ${n[2]}, nj: 257, nk: 1, wall_spacing: 0.005"
+  local grids
+  mapfile -t grids < <(ogrids "$radius" "${n[@]}")
+  three_grids cases/cylinder_re100/case.yaml "$out" "${grids[@]}"
   for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py shedding "$out/g$g" --from 75 >"$out/g$g/figures.txt"; done
   {
     echo "# unbounded cylinder, Re = 100, far field at $radius D; statistics over whole lift periods after t = 75; grids g1 g2 g3; order, extrapolated value, GCI"
