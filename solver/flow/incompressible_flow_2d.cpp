@@ -47,12 +47,10 @@ IncompressibleFlow2d::IncompressibleFlow2d(const DualMesh2d& mesh, std::vector<B
   for (std::size_t k = 0; k < n; ++k) gradient_stencils_.push_back(mesh_.gradient_stencil(k));
   // A row reads its face neighbours and their gradients (two levels of gradient stencils through
   // the Rhie-Chow coefficients): the halo is two levels deep.
-  std::vector<std::vector<std::size_t>> neighbours(n);
-  for (const DualFace& f : mesh_.faces()) neighbours[f.a].push_back(f.b), neighbours[f.b].push_back(f.a);
   part_ = std::make_unique<NodePartition>(
       n, comm,
       [&](std::size_t k, std::vector<std::size_t>& out) {
-        out.insert(out.end(), neighbours[k].begin(), neighbours[k].end());
+        for (const DualMesh2d::Neighbour& m : mesh_.neighbours(k)) out.push_back(m.node);
         for (const auto& [m, w] : gradient_stencils_[k]) out.push_back(m);
       },
       2);

@@ -102,6 +102,13 @@ class DualMesh2d {
   Eigen::Vector2d boundary_area(int patch, std::size_t n) const;
   Eigen::Vector2d boundary_area(Side side, std::size_t n) const { return boundary_area(static_cast<int>(side), n); }
 
+  // The edge neighbours of node n, each with the edge vector to it.
+  struct Neighbour {
+    std::size_t node;
+    Eigen::Vector2d offset;  // from the node to this neighbour (an edge vector)
+  };
+  const std::vector<Neighbour>& neighbours(std::size_t n) const { return neighbours_[n]; }
+
   // Gradient at every node of a nodal field (exact for linear fields).
   std::vector<Eigen::Vector2d> gradient(const std::vector<double>& phi) const;
   // The same at the nodes `at` only (into a full-length `out`).
@@ -120,10 +127,6 @@ class DualMesh2d {
     int ni, nj;
     std::vector<std::size_t> node;  // of point (i, j): node[i + ni j]
     std::vector<Eigen::Vector2d> x;  // the block's own points
-  };
-  struct Neighbour {
-    std::size_t node;
-    Eigen::Vector2d offset;  // from the node to this neighbour (an edge vector)
   };
   const Eigen::Vector2d& local(int b, int i, int j) const {
     const BlockNodes& bn = blocks_[static_cast<std::size_t>(b)];
