@@ -52,5 +52,5 @@ target_link_libraries(towtank_solver PUBLIC towtank::hypre MPI::MPI_CXX PRIVATE 
 
 # Connectivity: the backends (daemon over the protocol, in-process engine, replay) and the
 # motion driver that plays prescribed motions through them.
-target_sources(towtank_solver PRIVATE overset/connectivity_backend.cpp cli/drive_command.cpp)
+target_sources(towtank_solver PRIVATE overset/connectivity_backend.cpp overset/overset_nodes.cpp cli/drive_command.cpp)
 target_link_libraries(towtank_solver PUBLIC towtank_connectivity towtank_protocol)

@@ -22,6 +22,7 @@ add_executable(unit_tests
   test_flow_periodic.cpp
   test_dual_mesh_3d.cpp
   test_flow_3d.cpp
+  test_flow_overset.cpp
   test_field_expression.cpp
   test_connectivity_geometry.cpp
   test_connectivity_assembly.cpp

@@ -55,6 +55,8 @@ bool IncompressibleFlow<D>::boundary_face_given(const typename Mesh::BoundaryFac
     case Kind::Wall:
     case Kind::Inlet: return true;
     case Kind::FarField: return e.area.dot(bc.velocity) < 0;
+    case Kind::Overset:  // its nodes are receptors
+
     default: return false;
   }
 }
@@ -74,13 +76,20 @@ void IncompressibleFlow<D>::classify_nodes() {
   };
   for (const auto& e : mesh_.boundary_faces()) {
     const BoundaryCondition<D>& bc = patches_[static_cast<std::size_t>(e.patch)];
-    const Role r = boundary_face_given(e) ? Role::Velocity : bc.kind == Kind::Slip ? Role::Slip : Role::Outlet;
+    const Role r = boundary_face_given(e)           ? Role::Velocity
+                   : bc.kind == Kind::Slip          ? Role::Slip
+                   : bc.kind == Kind::Overset       ? Role::Interior
+                                                    : Role::Outlet;
     const std::size_t k = e.node;
     if (r > role[k] || (r == role[k] && order(e.patch) > rank[k])) role[k] = r, role_patch[k] = e.patch, rank[k] = order(e.patch);
     if (bc.kind == Kind::Slip) slip_normal_[k] += e.area;
   }
   bool any_outlet = false;
   for (std::size_t k = 0; k < n; ++k) {
+    if (overset_.role[k] == NodeRole::Hole) {  // in no equation: keeps its values
+      pressure_fixed_[k] = 1;
+      continue;
+    }
     if (role[k] == Role::Velocity) velocity_patch_[k] = role_patch[k];
     if (role[k] == Role::Outlet) {
       pressure_fixed_[k] = 1;
@@ -90,7 +99,12 @@ void IncompressibleFlow<D>::classify_nodes() {
     slip_normal_[k] = role[k] == Role::Slip ? slip_normal_[k].normalized() : Vector::Zero();
   }
   closed_ = !any_outlet;
-  if (closed_) pressure_fixed_[0] = 1;  // closed domain: the pressure's level is fixed at node 0
+  if (closed_) {  // closed domain: the pressure's level is fixed at the first field node
+    std::size_t k = 0;
+    while (k + 1 < n && !field(k)) ++k;
+    pressure_fixed_[k] = 1;
+    level_node_ = k;
+  }
 }
 
 template <int D>

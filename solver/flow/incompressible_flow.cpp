@@ -31,7 +31,7 @@ struct IncompressibleFlow<D>::Momentum {
 // 65^3 cube: 8.87 instead of 11.70 us per point per step, the same iterations and solution).
 template <int D>
 IncompressibleFlow<D>::IncompressibleFlow(const Mesh& mesh, std::vector<BoundaryCondition<D>> patches, FlowOptions options, MPI_Comm comm)
-    : mesh_(mesh), patches_(std::move(patches)), opt_(options),
+    : mesh_(mesh), comm_(comm), patches_(std::move(patches)), opt_(options),
       momentum_solver_("momentum", {HypreSolver::Method::GMRES, options.momentum_tolerance, 200, D == 3 ? 0.5 : 0.25}, comm),
       pressure_solver_("pressure", {HypreSolver::Method::GMRES, options.pressure_tolerance, 500, D == 3 ? 0.5 : 0.25}, comm) {
   if (!(opt_.reynolds > 0) || !(opt_.time_step > 0) || opt_.correctors < 1 || opt_.outer_iterations < 1 || opt_.max_correctors < opt_.correctors)
@@ -49,27 +49,72 @@ IncompressibleFlow<D>::IncompressibleFlow(const Mesh& mesh, std::vector<Boundary
   flux_b_prev_ = flux_b_;
   for (const auto& f : mesh_.faces()) alpha_.push_back(f.area.squaredNorm() / f.area.dot(f.edge));
   for (std::size_t k = 0; k < n; ++k) gradient_stencils_.push_back(mesh_.gradient_stencil(k));
-  // A row reads its face neighbours and their gradients (two levels of gradient stencils through
-  // the Rhie-Chow coefficients): the halo is two levels deep.
+  for (std::size_t k = 0; k < n; ++k) total_volume_ += mesh_.volume(k);
+  overset_ = OversetNodes::all_field(n);
+  setup_equations();
+  apply_velocity_conditions(0, n, 0.0);
+  update_boundary_fluxes(0, n, 0.0);
+  vel_old_ = vel_prev_ = vel_;
+}
+
+template <int D>
+void IncompressibleFlow<D>::set_overset(OversetNodes nodes) {
+  if (nodes.role.size() != mesh_.nodes())
+    throw std::invalid_argument("set_overset: " + std::to_string(nodes.role.size()) + " roles for " + std::to_string(mesh_.nodes()) + " nodes");
+  for (const auto& e : mesh_.boundary_faces())
+    if (patches_[static_cast<std::size_t>(e.patch)].kind == BoundaryKind::Overset && nodes.role[e.node] == NodeRole::Field)
+      throw InputError("overset side " + mesh_.patch_name(e.patch) + ": " + mesh_.describe(e.node) +
+                       " is a field point of the connectivity, so nothing gives its values. Its grid must overlap another one there "
+                       "(an overset side's points are receptors); or give the side a boundary condition");
+  overset_ = std::move(nodes);
+  setup_equations();
+}
+
+// What depends on the node roles: the MPI halo (a row reads its face neighbours and their
+// gradients, two levels of gradient stencils through the Rhie-Chow coefficients, so it is two
+// levels deep; a receptor reads its donors), the boundary conditions of each node, the cut faces
+// and the matrices' patterns.
+template <int D>
+void IncompressibleFlow<D>::setup_equations() {
+  const std::size_t n = mesh_.nodes();
+  receptor_index_.assign(n, SparseMatrix::npos);
+  for (std::size_t r = 0; r < overset_.receptors.size(); ++r) receptor_index_[overset_.receptors[r]] = r;
   part_ = std::make_unique<NodePartition>(
-      n, comm,
+      n, comm_,
       [&](std::size_t k, std::vector<std::size_t>& out) {
         for (const auto& m : mesh_.neighbours(k)) out.push_back(m.node);
         for (const auto& [m, w] : gradient_stencils_[k]) out.push_back(m);
         if (mesh_.on_boundary(k))  // boundary_gradient
           for (const auto& [m, w] : mesh_.wall_gradient_stencil(k)) out.push_back(m);
+        if (const std::size_t r = receptor_index_[k]; r != SparseMatrix::npos)
+          for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) out.push_back(overset_.donors[e].first);
       },
-      2);
+      overset_.receptors.empty() ? 2 : 3);  // a receptor's velocity is its donors': their gradients are a level further
+  local_faces_.clear();
   for (std::size_t f = 0; f < mesh_.faces().size(); ++f)
     if (part_->owns(mesh_.faces()[f].a) || part_->owns(mesh_.faces()[f].b)) local_faces_.push_back(f);
-  for (std::size_t k = 0; k < n; ++k) total_volume_ += mesh_.volume(k);
   classify_nodes();
+  cut_faces_.clear();
   find_cut_faces();
-  apply_velocity_conditions(0, n, 0.0);
-  update_boundary_fluxes(0, n, 0.0);
   build_momentum_pattern();
   build_pressure_pattern();
-  vel_old_ = vel_prev_ = vel_;
+}
+
+// f_r = sum_d w_d f_d at the owned receptors, in order (a receptor may be another's donor), then
+// the halo exchanged.
+template <int D>
+void IncompressibleFlow<D>::interpolate_receptors(Components& f) const {
+  if (overset_.receptors.empty()) return;
+  for (std::size_t r = 0; r < overset_.receptors.size(); ++r) {
+    const std::size_t k = overset_.receptors[r];
+    if (!part_->owns(k)) continue;
+    for (std::size_t c = 0; c < D; ++c) {
+      double sum = 0;
+      for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) sum += overset_.donors[e].second * f[c][overset_.donors[e].first];
+      f[c][k] = sum;
+    }
+  }
+  exchange(f);
 }
 
 template <int D>
@@ -156,11 +201,12 @@ typename IncompressibleFlow<D>::Momentum IncompressibleFlow<D>::assemble_momentu
   }
   // Boundary faces of nodes whose velocity is solved for (outlets): outflow carries v_P, no viscous flux.
   for (std::size_t k = first; k < last; ++k)
-    if (velocity_patch_[k] < 0)
+    if (solved(k))
       for (std::size_t e = mesh_.boundary_start(k); e < mesh_.boundary_start(k + 1); ++e)
         m.diagonal[k] += convecting(flux_b_[e], flux_b_prev_[e], extrapolate);
-  // A velocity condition's row is the identity (its off-diagonal entries were left at zero).
-  for (std::size_t k = first; k < last; ++k) value[momentum_diagonal_[k - first]] = velocity_patch_[k] >= 0 ? 1.0 : m.diagonal[k];
+  // The row of a velocity condition, a receptor or a hole is the identity (its off-diagonal
+  // entries were left at zero).
+  for (std::size_t k = first; k < last; ++k) value[momentum_diagonal_[k - first]] = solved(k) ? m.diagonal[k] : 1.0;
   m.matrix = &momentum_matrix_;
   return m;
 }
@@ -171,8 +217,8 @@ void IncompressibleFlow<D>::build_momentum_pattern() {
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> row(hi - lo);  // (column, slot in momentum_off_)
   for (std::size_t i = 0; i < local_faces_.size(); ++i) {
     const auto& f = mesh_.faces()[local_faces_[i]];
-    if (part_->owns(f.a) && velocity_patch_[f.a] < 0) row[f.a - lo].push_back({f.b, 2 * i});
-    if (part_->owns(f.b) && velocity_patch_[f.b] < 0) row[f.b - lo].push_back({f.a, 2 * i + 1});
+    if (part_->owns(f.a) && solved(f.a)) row[f.a - lo].push_back({f.b, 2 * i});
+    if (part_->owns(f.b) && solved(f.b)) row[f.b - lo].push_back({f.a, 2 * i + 1});
   }
   momentum_off_.assign(2 * local_faces_.size(), SparseMatrix::npos);
   momentum_diagonal_.clear();
@@ -207,29 +253,47 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
     const Vector& d = face.edge;
     terms_.push_back({face.b, -alpha, 0.0, SparseMatrix::npos});
     terms_.push_back({face.a, alpha, 0.0, SparseMatrix::npos});
-    for (std::size_t end : {face.a, face.b})
+    for (std::size_t end : {face.a, face.b}) {
       for (const auto& [node, w] : gradient_stencils_[end]) {
         // smoothing + D_f alpha d . avg(G p); velocity S . avg(-D P G p), P the slip projection
-        const double b = velocity_patch_[end] < 0 ? -0.5 * project(end, face.area).dot(w) : 0.0;
+        const double b = solved(end) ? -0.5 * project(end, face.area).dot(w) : 0.0;
         terms_.push_back({node, 0.5 * alpha * d.dot(w), b, end});
       }
+      // A receptor's velocity is its donors', sum_d w_d (h_d - D_d P G p_d): implicit in the
+      // pressure as a field node's is (lagged, the grids' continuity converged only over many
+      // correctors, and the steady manufactured solution did not settle).
+      if (const std::size_t r = receptor_index_[end]; r != SparseMatrix::npos)
+        for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) {
+          const auto& [donor, wd] = overset_.donors[e];
+          if (solved(donor))
+            for (const auto& [node, w] : gradient_stencils_[donor]) terms_.push_back({node, 0.0, -0.5 * wd * project(donor, face.area).dot(w), donor});
+        }
+    }
     if (cut_of[i])  // a cut face's velocity weights (find_cut_faces): s_m . (-D_m P G p) where m is solved
       for (const auto& [m, s] : cut_of[i]->weights)
-        if (velocity_patch_[m] < 0)
+        if (solved(m))
           for (const auto& [node, w] : gradient_stencils_[m]) terms_.push_back({node, 0.0, -project(m, s).dot(w), m});
     term_start_.push_back(terms_.size());
   }
   term_value_.assign(terms_.size(), 0.0);
   // Rows: a row gets -c of each term of its faces where flux leaves it (a), +c where it enters (b).
+  // A receptor's row is p_r - sum_d w_d p_d = 0 (a fixed donor's part goes to the right).
   std::vector<std::vector<std::size_t>> faces_of(hi - lo);
   for (std::size_t i = 0; i < local_faces_.size(); ++i)
     for (std::size_t end : {faces[local_faces_[i]].a, faces[local_faces_[i]].b})
       if (part_->owns(end)) faces_of[end - lo].push_back(i);
+  std::vector<std::size_t> receptor_of(hi - lo, SparseMatrix::npos);
+  for (std::size_t r = 0; r < overset_.receptors.size(); ++r)
+    if (part_->owns(overset_.receptors[r])) receptor_of[overset_.receptors[r] - lo] = r;
   pressure_matrix_.clear();
   pressure_matrix_.reserve(hi - lo, 25);
   for (std::size_t k = lo; k < hi; ++k) {
     if (pressure_fixed_[k]) pressure_matrix_.add(static_cast<long>(k), 0.0);
-    else
+    else if (const std::size_t r = receptor_of[k - lo]; r != SparseMatrix::npos) {
+      pressure_matrix_.add(static_cast<long>(k), 0.0);
+      for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
+        if (!pressure_fixed_[overset_.donors[e].first]) pressure_matrix_.add(static_cast<long>(overset_.donors[e].first), 0.0);
+    } else
       for (std::size_t i : faces_of[k - lo])
         for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t)
           if (!pressure_fixed_[terms_[t].node]) pressure_matrix_.add(static_cast<long>(terms_[t].node), 0.0);
@@ -242,11 +306,16 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
     for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t)
       for (int side = 0; side < 2; ++side) {
         const std::size_t row = side == 0 ? face.a : face.b;
-        if (!part_->owns(row) || pressure_fixed_[row]) continue;
+        if (!part_->owns(row) || pressure_fixed_[row] || !field(row)) continue;
         if (pressure_fixed_[terms_[t].node]) fixed_terms_.push_back({row, t, side == 0 ? -1.0 : 1.0});  // known values go to the right
         else term_entry_[2 * t + static_cast<std::size_t>(side)] = pressure_matrix_.find(row - lo, static_cast<long>(terms_[t].node));
       }
   }
+  receptor_entry_.assign(overset_.donors.size(), SparseMatrix::npos);
+  for (std::size_t k = lo; k < hi; ++k)
+    if (const std::size_t r = receptor_of[k - lo]; r != SparseMatrix::npos)
+      for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
+        receptor_entry_[e] = pressure_matrix_.find(k - lo, static_cast<long>(overset_.donors[e].first));
 }
 
 // One PISO pressure correction. With the node gradient G (mesh.gradient, exact for linear
@@ -268,7 +337,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
     const auto& rs = a.row_start();
     for (std::size_t k = lo; k < hi; ++k) {
       d_[k] = mesh_.volume(k) / m.diagonal[k];
-      if (velocity_patch_[k] >= 0) {
+      if (!solved(k)) {
         for (std::size_t c = 0; c < D; ++c) h[c][k] = vel_[c][k];
         continue;
       }
@@ -285,6 +354,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
     }
   }
   exchange(h);
+  interpolate_receptors(h);  // h_r = sum_d w_d h_d (a receptor donor's h is its velocity: lagged)
   if (first) part_->exchange({&d_});
   // F_f = predicted_f + sum_t c_t p_t (build_pressure_pattern).
   std::vector<double> predicted(faces.size(), 0.0);
@@ -297,9 +367,9 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   // Faces cut by the boundary: their velocities' linear part, sum_m s_m . v_m with
   // v_m = h_m - D_m P G p (the pressure part is in the terms, build_pressure_pattern).
   for (const CutFace& cut : cut_faces_)
-    for (const auto& [m, s] : cut.weights) {
+    for (const auto& [q, s] : cut.weights) {
       Vector hm;
-      for (std::size_t c = 0; c < D; ++c) hm[static_cast<int>(c)] = h[c][m];
+      for (std::size_t c = 0; c < D; ++c) hm[static_cast<int>(c)] = h[c][q];
       predicted[local_faces_[cut.face]] += s.dot(hm);
     }
   // c_t = D_f a_t + D_end b_t: D is fixed within a step, so the correctors after the first
@@ -310,6 +380,22 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
     std::fill(value.begin(), value.end(), 0.0);
     for (std::size_t k = lo; k < hi; ++k)
       if (pressure_fixed_[k]) value[a.row_start()[k - lo]] = 1.0;
+    // A receptor's row is scaled like a continuity row, by sum_f D_f alpha_f over its faces (the
+    // diagonal it would have): rows of one size keep the AMG's strength of connection meaningful.
+    receptor_scale_.assign(overset_.receptors.size(), 0.0);
+    {
+      std::vector<double> laplace(n, 0.0);
+      for (std::size_t f : local_faces_) {
+        const double c = face_d(faces[f].a, faces[f].b) * alpha_[f];
+        laplace[faces[f].a] += c, laplace[faces[f].b] += c;
+      }
+      for (std::size_t r = 0; r < overset_.receptors.size(); ++r) {
+        const std::size_t k = overset_.receptors[r];
+        if (!part_->owns(k) || pressure_fixed_[k]) continue;
+        receptor_scale_[r] = laplace[k];
+        value[a.row_start()[k - lo]] = laplace[k];
+      }
+    }
     for (std::size_t i = 0; i < local_faces_.size(); ++i) {
       const auto& face = faces[local_faces_[i]];
       const double df = face_d(face.a, face.b);
@@ -324,6 +410,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   }
   // Row k: -sum_f sign sum_t c_t p_t = sum_f sign predicted_f + sum_b F_b (sign +1 out of k).
   std::vector<double> rhs(n, 0.0);
+  double level_source = 0;  // closed domains: the boundary's remainder spread on the level node
   for (std::size_t f : local_faces_) {
     rhs[faces[f].a] += predicted[f];
     rhs[faces[f].b] -= predicted[f];
@@ -333,17 +420,29 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
     // A closed domain's boundary fluxes must sum to zero for the pressure equation to have a
     // solution; discretised boundary velocities leave an O(h^2) remainder, spread by volume.
     double imbalance = 0;
-    for (std::size_t k = lo; k < hi; ++k) imbalance += boundary_outflow(k);
+    for (std::size_t k = lo; k < hi; ++k) imbalance += field(k) ? boundary_outflow(k) : 0.0;
     imbalance = part_->sum(imbalance);
     for (std::size_t k = lo; k < hi; ++k) rhs[k] -= imbalance * mesh_.volume(k) / total_volume_;
+    level_source = imbalance * mesh_.volume(level_node_) / total_volume_;
   }
   for (std::size_t k = lo; k < hi; ++k)
     if (pressure_fixed_[k]) rhs[k] = p_[k];
+  for (std::size_t r = 0; r < overset_.receptors.size(); ++r) {
+    const std::size_t k = overset_.receptors[r];
+    if (!part_->owns(k) || pressure_fixed_[k]) continue;
+    rhs[k] = 0;
+    for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) {
+      const auto& [donor, w] = overset_.donors[e];
+      if (pressure_fixed_[donor]) rhs[k] += receptor_scale_[r] * w * p_[donor];
+      else if (first) a.mutable_values()[receptor_entry_[e]] -= receptor_scale_[r] * w;
+    }
+  }
   for (const FixedTerm& ft : fixed_terms_) rhs[ft.row] -= ft.sign * term_value_[ft.term] * p_[terms_[ft.term].node];
   std::vector<double> p_own = owned_part(p_);
-  const LinearSolveReport r = solve(pressure_solver_, a, owned_part(rhs), p_own, first, "pressure");
+  LinearSolveReport r = solve(pressure_solver_, a, owned_part(rhs), p_own, first, "pressure");
   set_owned_part(p_, p_own);
   part_->exchange({&p_});
+  if (closed_ && !overset_.receptors.empty()) r.iterations += balance_closed_overset(predicted, level_source, first);
   for (std::size_t i = 0; i < local_faces_.size(); ++i) {
     const std::size_t f = local_faces_[i];
     flux_[f] = predicted[f];
@@ -352,7 +451,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   std::vector<Vector> grad_new;
   mesh_.gradient(p_, part_->near(), grad_new);
   for (std::size_t k = lo; k < hi; ++k)
-    if (velocity_patch_[k] < 0) {
+    if (solved(k)) {
       const Vector gp = project(k, grad_new[k]);
       for (std::size_t c = 0; c < D; ++c) vel_[c][k] = h[c][k] - d_[k] * gp[static_cast<int>(c)];
     }
@@ -365,8 +464,50 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   }
   part_->throw_if_any(error);
   exchange(vel_);
+  interpolate_receptors(vel_);
   update_boundary_fluxes(lo, hi, time_ + opt_.time_step);
   return r.iterations;
+}
+
+// A closed domain's pressure is fixed at one node (its level), whose continuity is then not
+// solved. On one grid the continuity rows sum to the boundary's net flux, spread by volume, so the
+// level node's row holds by itself. On overset grids they do not sum to zero (fluxes into
+// receptors cross no other field cell), and the remainder would collect at the level node as a
+// point source. Spread it too: a uniform source lambda per unit volume over the field nodes,
+// p = p_a + lambda p_b with A p_b = -V (solved once per matrix) and lambda chosen so that the
+// level node's continuity holds. lambda is O(h^2), as the boundary's remainder. Returns the
+// pressure iterations it took.
+template <int D>
+int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>& predicted, double level_source, bool first) {
+  const std::size_t lo = part_->first(), hi = part_->last();
+  int iterations = 0;
+  if (first) {
+    std::vector<double> b(hi - lo, 0.0), x = level_response_.empty() ? std::vector<double>(hi - lo, 0.0) : owned_part(level_response_);
+    for (std::size_t k = lo; k < hi; ++k)
+      if (field(k) && !pressure_fixed_[k]) b[k - lo] = -mesh_.volume(k);
+    iterations = solve(pressure_solver_, pressure_matrix_, b, x, false, "pressure").iterations;
+    level_response_.assign(mesh_.nodes(), 0.0);
+    set_owned_part(level_response_, x);
+    part_->exchange({&level_response_});
+  }
+  // Net outflow of the level node with p_ (and the predicted fluxes), and with p_b alone.
+  double out_a = 0, out_b = 0;
+  if (part_->owns(level_node_)) {
+    for (std::size_t i = 0; i < local_faces_.size(); ++i) {
+      const auto& face = mesh_.faces()[local_faces_[i]];
+      if (face.a != level_node_ && face.b != level_node_) continue;
+      const double sign = face.a == level_node_ ? 1.0 : -1.0;
+      double fa = predicted[local_faces_[i]], fb = 0;
+      for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t)
+        fa += term_value_[t] * p_[terms_[t].node], fb += term_value_[t] * level_response_[terms_[t].node];
+      out_a += sign * fa, out_b += sign * fb;
+    }
+    out_a += boundary_outflow(level_node_) - level_source;
+    out_b -= mesh_.volume(level_node_);
+  }
+  const double lambda = -part_->sum(out_a) / part_->sum(out_b);
+  for (std::size_t k = 0; k < p_.size(); ++k) p_[k] += lambda * level_response_[k];
+  return iterations;
 }
 
 template <int D>
@@ -469,6 +610,7 @@ StepReport IncompressibleFlow<D>::step() {
   const std::size_t n = mesh_.nodes(), lo = part_->first(), hi = part_->last();
   if (steps_ == 0) {  // the face fluxes of the initial field (the same on every rank)
     apply_velocity_conditions(0, n, time_);
+    interpolate_receptors(vel_);
     update_boundary_fluxes(0, n, time_);
     for (std::size_t f = 0; f < mesh_.faces().size(); ++f) {
       const auto& face = mesh_.faces()[f];
@@ -486,6 +628,7 @@ StepReport IncompressibleFlow<D>::step() {
   const std::vector<double> flux_n = flux_, flux_b_n = flux_b_;
   static const char* equations[] = {"u-momentum", "v-momentum", "w-momentum"};
   for (int outer = 0; outer < opt_.outer_iterations; ++outer) {
+    interpolate_receptors(vel_);
     Momentum m = assemble_momentum(c0, c1, c2, bdf2 && outer == 0);
     // Predictor: momentum with the current pressure gradient.
     std::vector<Vector> grad_p;
@@ -493,7 +636,7 @@ StepReport IncompressibleFlow<D>::step() {
     for (std::size_t c = 0; c < D; ++c) {
       std::vector<double> b(hi - lo);
       for (std::size_t k = lo; k < hi; ++k)
-        b[k - lo] = velocity_patch_[k] >= 0 ? vel_[c][k] : m.rhs[c][k] - mesh_.volume(k) * grad_p[k][static_cast<int>(c)];
+        b[k - lo] = !solved(k) ? vel_[c][k] : m.rhs[c][k] - mesh_.volume(k) * grad_p[k][static_cast<int>(c)];
       std::vector<double> own = owned_part(vel_[c]);
       report.momentum_iterations += solve(momentum_solver_, *m.matrix, b, own, c == 0, equations[c]).iterations;
       set_owned_part(vel_[c], own);
@@ -532,7 +675,7 @@ StepReport IncompressibleFlow<D>::step() {
   }
   double divergence = 0;
   for (std::size_t k = lo; k < hi; ++k)
-    if (!pressure_fixed_[k]) divergence = std::max(divergence, std::abs(balance[k] + boundary_outflow(k)) / mesh_.volume(k));
+    if (!pressure_fixed_[k] && field(k)) divergence = std::max(divergence, std::abs(balance[k] + boundary_outflow(k)) / mesh_.volume(k));
   report.divergence = part_->max(divergence);
   return report;
 }

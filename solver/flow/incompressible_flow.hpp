@@ -27,6 +27,7 @@
 #include "shared/hdf5_checkpoint.hpp"
 #include "solver/linear/hypre_solver.hpp"
 #include "solver/mesh/dual_mesh.hpp"
+#include "solver/overset/overset_nodes.hpp"
 #include "solver/parallel/node_partition.hpp"
 
 namespace towtank {
@@ -44,9 +45,11 @@ class DivergenceError : public std::runtime_error {
 //   Slip     no flux, no shear (symmetry plane, slip wall): the normal velocity is removed
 //   FarField the free stream `velocity`: velocity given where it enters (S . U < 0), outlet at
 //            `pressure` where it leaves
+//   Overset  an overset grid's outer side: its nodes are receptors (or holes) of the assembly's
+//            connectivity (set_overset), which gives their values
 // Where patches meet at a node, a velocity condition wins over an outlet, an outlet over slip;
 // among equals the later patch (block after block: jmin, jmax, imin, imax) wins.
-enum class BoundaryKind { Wall, Inlet, Outlet, Slip, FarField };
+enum class BoundaryKind { Wall, Inlet, Outlet, Slip, FarField, Overset };
 
 template <int D>
 struct BoundaryCondition {
@@ -76,6 +79,7 @@ struct BoundaryCondition {
     return b;
   }
   static BoundaryCondition slip() { return with(Kind::Slip, Vector::Zero()); }
+  static BoundaryCondition overset() { return with(Kind::Overset, Vector::Zero()); }
   static BoundaryCondition far_field(const Vector& free_stream, double p = 0) {
     BoundaryCondition b = with(Kind::FarField, free_stream);
     b.pressure = p;
@@ -132,6 +136,16 @@ class IncompressibleFlow {
   // `comm`: the ranks that share the mesh's nodes (MPI_COMM_SELF: all of them on this one).
   IncompressibleFlow(const Mesh& mesh, std::vector<BoundaryCondition<D>> patches, FlowOptions options, MPI_Comm comm = MPI_COMM_SELF);
 
+  // The overset connectivity on the mesh's nodes (solver/overset/overset_nodes.hpp): receptors take
+  // their velocity from their donors (after the momentum predictor and after every pressure
+  // correction) and their pressure through rows p_r - sum_d w_d p_d = 0 of the pressure matrix, so
+  // the grids' pressures are coupled implicitly; holes are in no equation and keep their values.
+  // Continuity is solved at field nodes only. Replaces the previous connectivity (the matrices'
+  // patterns and the MPI halo are rebuilt). InputError, naming the point, when a node of an
+  // Overset side is a field node.
+  void set_overset(OversetNodes nodes);
+  const OversetNodes& overset() const { return overset_; }
+
   // A body force per unit volume, S of Eq. (1) (propeller, manufactured solutions).
   void set_source(std::function<Vector(const Vector&, double)> source) { source_ = std::move(source); }
 
@@ -167,7 +181,12 @@ class IncompressibleFlow {
  private:
   using Components = std::array<std::vector<double>, D>;  // one field per velocity component
   struct Momentum;  // the assembled momentum rows of one outer iteration
+  void setup_equations();  // partition, node roles, cut faces, matrix patterns
   void classify_nodes();
+  // Momentum is solved at the node: a field node without a velocity condition.
+  bool solved(std::size_t k) const { return velocity_patch_[k] < 0 && overset_.role[k] == NodeRole::Field; }
+  bool field(std::size_t k) const { return overset_.role[k] == NodeRole::Field; }
+  void interpolate_receptors(Components& f) const;  // owned receptors from their donors, then the halo exchanged
   void set_velocity(std::size_t node, const Vector& w);
   void exchange(Components& fields) const {
     for (auto& f : fields) part_->exchange(f);
@@ -178,6 +197,7 @@ class IncompressibleFlow {
   Momentum assemble_momentum(double c0, double c1, double c2, bool extrapolate);
   static double convecting(double now, double before, bool extrapolate);
   int correct_pressure(const Momentum& m, bool first);
+  int balance_closed_overset(const std::vector<double>& predicted, double level_source, bool first);
   double face_d(std::size_t a, std::size_t b) const;
   double boundary_outflow(std::size_t node) const;  // sum of the node's boundary-face fluxes
   bool boundary_face_given(const typename Mesh::BoundaryFace& e) const;  // its flux given by a velocity condition
@@ -199,6 +219,7 @@ class IncompressibleFlow {
                           const char* equation);
 
   const Mesh& mesh_;
+  MPI_Comm comm_;
   std::unique_ptr<NodePartition> part_;
   std::vector<std::size_t> local_faces_;  // faces with an owned end (their fluxes are this rank's to compute)
   // Local faces cut by the domain's boundary (both ends on it), by index into local_faces_: the
@@ -211,6 +232,8 @@ class IncompressibleFlow {
   std::vector<CutFace> cut_faces_;
   double total_volume_ = 0;
   std::vector<BoundaryCondition<D>> patches_;
+  OversetNodes overset_;
+  std::vector<std::size_t> receptor_index_;  // per node: its index in overset_.receptors, or npos
   FlowOptions opt_;
   double time_ = 0;
   int steps_ = 0;
@@ -224,7 +247,9 @@ class IncompressibleFlow {
   std::vector<int> velocity_patch_;                   // -1, or the patch whose velocity a node takes
   std::vector<Vector> slip_normal_;          // unit normal of slip nodes, zero elsewhere
   std::vector<char> pressure_fixed_;
-  bool closed_ = false;  // no outlet: the pressure level is fixed at node 0
+  bool closed_ = false;  // no outlet: the pressure level is fixed at level_node_
+  std::size_t level_node_ = 0;
+  std::vector<double> level_response_;  // p_b of balance_closed_overset
   std::vector<double> d_;                             // V / a_P of the last momentum assembly
   // The matrices' patterns never change: they are built once, and each step refills their values.
   void build_momentum_pattern();
@@ -248,6 +273,8 @@ class IncompressibleFlow {
     double sign;
   };
   std::vector<FixedTerm> fixed_terms_;            // terms on fixed pressures: to the right-hand side
+  std::vector<double> receptor_scale_;            // per receptor: its pressure row's scale (correct_pressure)
+  std::vector<std::size_t> receptor_entry_;       // per overset_.donors entry: its entry in the receptor's row (npos: fixed donor)
   SparseMatrix pressure_matrix_;
   HypreSolver momentum_solver_, pressure_solver_;
   std::function<Vector(const Vector&, double)> source_;

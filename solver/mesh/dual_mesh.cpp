@@ -91,14 +91,16 @@ DualMesh<D>::DualMesh(const StructuredBlock& block, const std::vector<PeriodicPa
     : DualMesh(std::vector<StructuredBlock>{block}, periodic) {}
 
 template <int D>
-DualMesh<D>::DualMesh(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic) {
+DualMesh<D>::DualMesh(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic, const std::vector<int>& groups) {
   if (blocks.empty()) throw InputError("the flow solver needs at least one block");
+  if (!groups.empty() && groups.size() != blocks.size())
+    throw std::invalid_argument("DualMesh: " + std::to_string(groups.size()) + " groups for " + std::to_string(blocks.size()) + " blocks");
   for (const StructuredBlock& b : blocks) {
     if (D == 2 && !b.is_planar()) throw InputError("block '" + b.name() + "': the 2D solver needs a planar block (nk = 1)");
     if (D == 3 && b.is_planar()) throw InputError("block '" + b.name() + "': the 3D solver needs a block with nk >= 2 (this one is planar)");
     if (b.ni() < 2 || b.nj() < 2) throw InputError("block '" + b.name() + "': needs at least 2 points in each direction");
   }
-  merge_points(blocks, periodic);
+  merge_points(blocks, periodic, groups);
   build_duals();
   build_gradients();
 }
@@ -168,7 +170,7 @@ std::vector<std::size_t> side_points(const StructuredBlock& b, std::size_t offse
 // Points of block boundaries closer than 1e-6 of the shortest grid edge at either become one node;
 // so do the points of periodic sides, after the translation between the sides' centroids.
 template <int D>
-void DualMesh<D>::merge_points(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic) {
+void DualMesh<D>::merge_points(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic, const std::vector<int>& groups) {
   std::vector<std::size_t> offset(blocks.size() + 1, 0);
   for (std::size_t b = 0; b < blocks.size(); ++b) offset[b + 1] = offset[b] + blocks[b].point_count();
   std::vector<Vector> xb(offset.back());
@@ -177,6 +179,7 @@ void DualMesh<D>::merge_points(const std::vector<StructuredBlock>& blocks, const
   struct Candidate {
     std::size_t point;
     double tolerance;
+    int group;
   };
   std::vector<Candidate> candidates;
   for (std::size_t b = 0; b < blocks.size(); ++b) {
@@ -196,14 +199,15 @@ void DualMesh<D>::merge_points(const std::vector<StructuredBlock>& blocks, const
           const double len = (xb[offset[b] + blocks[b].index(r[0], r[1], r[2])] - xb[offset[b] + q]).norm();
           if (len > 0) shortest = std::min(shortest, len);
         }
-      if (std::isfinite(shortest)) candidates.push_back({offset[b] + q, 1e-6 * shortest});
+      if (std::isfinite(shortest)) candidates.push_back({offset[b] + q, 1e-6 * shortest, groups.empty() ? 0 : groups[b]});
     }
   }
   std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& c) { return xb[a.point].x() < xb[c.point].x(); });
   DisjointSets sets(xb.size());
   for (std::size_t a = 0; a < candidates.size(); ++a)
     for (std::size_t c = a + 1; c < candidates.size() && xb[candidates[c].point].x() - xb[candidates[a].point].x() <= candidates[a].tolerance; ++c)
-      if ((xb[candidates[c].point] - xb[candidates[a].point]).norm() <= std::min(candidates[a].tolerance, candidates[c].tolerance))
+      if (candidates[c].group == candidates[a].group &&
+          (xb[candidates[c].point] - xb[candidates[a].point]).norm() <= std::min(candidates[a].tolerance, candidates[c].tolerance))
         sets.join(candidates[a].point, candidates[c].point);
   for (const PeriodicPair& pair : periodic) {
     auto name = [&](int patch) { return blocks[static_cast<std::size_t>(patch / sides)].name() + "." + side_name(static_cast<Side>(patch % sides)); };

@@ -90,8 +90,12 @@ class DualMesh {
   using Stencil = std::vector<std::pair<std::size_t, Vector>>;  // grad(phi)_n = sum_m w_m phi_m
 
   // 2D: planar blocks (nk = 1); 3D: nk >= 2. Right-handed blocks.
+  // `groups` (one per block, or empty: all in one): blocks join only within their group. The
+  // grids of an overset assembly overlap without sharing nodes, so each is a group of its own:
+  // a point of one grid that happens to coincide with a point of another stays two nodes.
   explicit DualMesh(const StructuredBlock& block, const std::vector<PeriodicPair>& periodic = {});
-  explicit DualMesh(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic = {});
+  explicit DualMesh(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic = {},
+                    const std::vector<int>& groups = {});
 
   std::size_t nodes() const { return x_.size(); }
   const Vector& point(std::size_t n) const { return x_[n]; }
@@ -162,7 +166,7 @@ class DualMesh {
   bool inside(int b, const Index& p) const;
   std::string point_name(int b, const Index& p) const;  // "(i, j) = (..)"
   Vector offset_to(std::size_t n, std::size_t m) const;  // edge vector n -> m of neighbours
-  void merge_points(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic);
+  void merge_points(const std::vector<StructuredBlock>& blocks, const std::vector<PeriodicPair>& periodic, const std::vector<int>& groups);
   void build_faces(std::unordered_map<std::uint64_t, std::size_t>& face_of);
   void build_duals();  // per dimension (dual_mesh.cpp)
   void add_boundary(std::vector<BoundaryFace>& pieces);
