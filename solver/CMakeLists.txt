@@ -43,6 +43,7 @@ target_sources(towtank_solver PRIVATE
   flow/field_expression.cpp
   flow/incompressible_flow.cpp
   flow/flow_boundaries.cpp
+  flow/flow_overset.cpp
   flow/wall_forces.cpp
   flow/point_probes.cpp
   flow/flow_case.cpp

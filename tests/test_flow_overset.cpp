@@ -24,14 +24,15 @@ StructuredBlock box(const std::string& name, int ni, int nj, double length) {
   return b;
 }
 
-// A square patch of half-width `half` about `centre`, turned by `angle`, gently curved, with n x n points.
-StructuredBlock patch(int n, const Eigen::Vector2d& centre, double half, double angle) {
+// A square patch of half-width `half` about `centre`, turned by `angle`, its grid lines waved by
+// `wave` of the half-width (0: a uniform grid of parallelograms), with n x n points.
+StructuredBlock patch(int n, const Eigen::Vector2d& centre, double half, double angle, double wave) {
   StructuredBlock b("patch", n, n, 1);
   const double c = std::cos(angle), s = std::sin(angle);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const double a = -1 + 2.0 * i / (n - 1), e = -1 + 2.0 * j / (n - 1);
-      const double x = half * (a + 0.05 * std::sin(M_PI * e)), y = half * (e + 0.05 * std::sin(M_PI * a));
+      const double x = half * (a + wave * std::sin(M_PI * e)), y = half * (e + wave * std::sin(M_PI * a));
       b.set_point(i, j, 0, {centre.x() + c * x - s * y, centre.y() + s * x + c * y, 0});
     }
   return b;
@@ -41,12 +42,12 @@ StructuredBlock patch(int n, const Eigen::Vector2d& centre, double half, double 
 // `half` its half-width) over it at `centre`: the patch's sides are overset, so its outer layers
 // take their values from the background, and the background's points under it take theirs from
 // the patch near its edge and are holes further in (overlap minimisation).
-Assembly background_with_patch(int n, double length, const Eigen::Vector2d& centre, double half) {
+Assembly background_with_patch(int n, double length, const Eigen::Vector2d& centre, double half, double wave = 0.05) {
   Assembly a;
   a.source = "background_with_patch";
   AssemblyGrid p;
   p.entry = "patch";
-  p.block = patch(static_cast<int>(std::lround(2 * half * (n - 1) * 4 / 3.0)) + 1, centre, half, 0.5);
+  p.block = patch(static_cast<int>(std::lround(2 * half * (n - 1) * 4 / 3.0)) + 1, centre, half, 0.5, wave);
   for (int f = 0; f < 4; ++f) p.faces[static_cast<std::size_t>(f)] = FaceKind::Overset;
   p.faces[KMin] = p.faces[KMax] = FaceKind::None;
   AssemblyGrid bg;
@@ -80,7 +81,7 @@ TEST_CASE("overset nodes: the connectivity on the mesh's nodes, its donors' weig
   const DomainConnectivity dci = assemble_once(a);
   const DualMesh2d mesh = overset_mesh(a);
   CHECK(mesh.nodes() == a.grids[0].block.point_count() + a.grids[1].block.point_count());  // no node shared across grids
-  const OversetNodes o = overset_nodes(mesh, dci, "test");
+  const OversetNodes o = overset_nodes(mesh, dci, "test", false, DonorOrder::Linear);
   CHECK(o.receptors.size() == dci.receptors.size());
   CHECK(o.count(NodeRole::Receptor) == dci.receptors.size());
   REQUIRE(o.receptors.size() > 0);
@@ -95,6 +96,22 @@ TEST_CASE("overset nodes: the connectivity on the mesh's nodes, its donors' weig
     CHECK(sum == Approx(1).margin(1e-12));
     CHECK((x - mesh.point(o.receptors[r])).norm() < 1e-10);  // bilinear weights reproduce the position
   }
+  // Quadratic donors: weights summing to 1, reproducing positions to O(h^3) (the patch's grid
+  // lines are curved; the background's uniform lines exactly).
+  const OversetNodes q = overset_nodes(mesh, dci, "test");
+  REQUIRE(q.receptors == o.receptors);
+  double worst_sum = 0, worst_position = 0;
+  std::size_t wider = 0;
+  for (std::size_t r = 0; r < q.receptors.size(); ++r) {
+    double sum = 0;
+    Eigen::Vector2d x = Eigen::Vector2d::Zero();
+    for (std::size_t e = q.donor_start[r]; e < q.donor_start[r + 1]; ++e) sum += q.donors[e].second, x += q.donors[e].second * mesh.point(q.donors[e].first);
+    worst_sum = std::max(worst_sum, std::abs(sum - 1)), worst_position = std::max(worst_position, (x - mesh.point(q.receptors[r])).norm());
+    wider += q.donor_start[r + 1] - q.donor_start[r] == 9;
+  }
+  CHECK(worst_sum < 1e-12);
+  CHECK(worst_position < 3e-4);
+  CHECK(wider > q.receptors.size() / 2);
   // The patch's two outer layers are receptors; background points under the patch are receptors
   // near its edge and holes further in (overlap minimisation: they serve no field point).
   CHECK(o.role[mesh.node(0, 0, 5, 0)] == NodeRole::Receptor);
@@ -238,9 +255,9 @@ namespace {
 // middle: u = 4 y (1 - y), v = 0, p = 8 nu (3 - x), between a parabolic inlet and an outlet at
 // p = 0. One grid reproduces it exactly (a quadratic velocity, a linear pressure); across the
 // overlap the bilinear interpolation of u is O(h^2), so the errors are the overset coupling's.
-Errors overset_poiseuille_errors(int n, double half = 0.3) {
+Errors overset_poiseuille_errors(int n, DonorOrder order = DonorOrder::Quadratic, double wave = 0.05, double half = 0.3) {
   const double nu = 0.1;
-  const Assembly a = background_with_patch(n, 3, {1.5, 0.5}, half);
+  const Assembly a = background_with_patch(n, 3, {1.5, 0.5}, half, wave);
   const DualMesh2d mesh = overset_mesh(a);
   std::vector<BoundaryCondition2d> s = sides(BoundaryCondition2d::wall());
   s[4] = BoundaryCondition2d::inlet([](const Eigen::Vector2d& x) { return Eigen::Vector2d(4 * x.y() * (1 - x.y()), 0); });
@@ -250,7 +267,7 @@ Errors overset_poiseuille_errors(int n, double half = 0.3) {
   o.time_step = 0.05;
   o.pressure_tolerance = o.momentum_tolerance = 1e-11;
   IncompressibleFlow2d flow(mesh, s, o);
-  flow.set_overset(overset_nodes(mesh, assemble_once(a), "test"));
+  flow.set_overset(overset_nodes(mesh, assemble_once(a), "test", false, order));
   double change = std::numeric_limits<double>::infinity();
   for (int step = 0; step < 4000 && !(change < 1e-9); ++step) change = flow.step().velocity_change;
   CHECK(change < 1e-9);  // steady
@@ -271,27 +288,57 @@ Errors overset_poiseuille_errors(int n, double half = 0.3) {
 
 }  // namespace
 
-// Measured (docs/flow-solver.md, known defect 6): velocity L2 order 1.99, max 1.59; the pressure
-// carries an extra drop across the overlap (the bilinear interpolation of the parabola at the
-// receptors is O(h^2) low, an O(1) viscous drag per unit volume on the fringe's field nodes), which
-// converges at about first order: largest error 0.031 -> 0.018 of a drop of 2.4. The bounds guard
-// these figures.
-TEST_CASE("Poiseuille flow across a static overlap: second order in velocity, first in pressure", "[overset][mms]") {
-  const Errors coarse = overset_poiseuille_errors(11), fine = overset_poiseuille_errors(21);
-  const auto [v_max, v_l2, p_max, p_l2] = orders(coarse, fine);
-  SUCCEED("orders 11 -> 21 across: velocity max " << v_max << ", L2 " << v_l2 << "; pressure max " << p_max << ", L2 " << p_l2 << " (errors "
-                                                   << coarse.v_max << " -> " << fine.v_max << ", " << coarse.p_max << " -> " << fine.p_max << ")");
-  CHECK(v_l2 >= 1.9);
-  CHECK(v_max >= 1.5);
-  CHECK(p_max >= 0.7);
-  CHECK(p_l2 >= 0.55);
-  CHECK(fine.v_max < 0.0025);
-  CHECK(fine.p_max < 0.02);
+// Couette flow through the same channel, u = y: linear, so the bilinear interpolation at the
+// receptors is exact, and so must be the overset solution (no pressure, no v).
+TEST_CASE("Couette flow across a static overlap is exact", "[overset]") {
+  const Assembly a = background_with_patch(21, 3, {1.5, 0.5}, 0.3, 0.0);
+  const DualMesh2d mesh = overset_mesh(a);
+  std::vector<BoundaryCondition2d> s = sides(BoundaryCondition2d::wall());
+  s[4] = BoundaryCondition2d::inlet([](const Eigen::Vector2d& x) { return Eigen::Vector2d(x.y(), 0); });
+  s[5] = BoundaryCondition2d::outlet();
+  s[7] = BoundaryCondition2d::wall(Eigen::Vector2d(1, 0));
+  FlowOptions o;
+  o.reynolds = 10;
+  o.time_step = 0.05;
+  o.pressure_tolerance = o.momentum_tolerance = 1e-12;
+  IncompressibleFlow2d flow(mesh, s, o);
+  flow.set_overset(overset_nodes(mesh, assemble_once(a), "test"));
+  for (std::size_t k = 0; k < mesh.nodes(); ++k) flow.u()[k] = mesh.point(k).y();
+  for (int step = 0; step < 30; ++step) flow.step();
+  double dv = 0, dp = 0;
+  for (std::size_t k = 0; k < mesh.nodes(); ++k)
+    if (flow.overset().role[k] != NodeRole::Hole)
+      dv = std::max({dv, std::abs(flow.u()[k] - mesh.point(k).y()), std::abs(flow.v()[k])}), dp = std::max(dp, std::abs(flow.p()[k]));
+  CHECK(dv < 1e-9);
+  CHECK(dp < 1e-9);
 }
 
-// Known defect 6: on the next grid (41 across, the patch 33) the run does not settle: |dv/dt|
-// stays about 0.01 after 4000 steps, with a continuity residual of 1e-3 (the fringe's coupling
-// in time; with a smaller patch the same).
+// Measured (docs/flow-solver.md, known defect 6). With the DCI's bilinear donors the pressure
+// carries an extra drop across the overlap: the bilinear interpolation of the parabola at the
+// receptors is O(h^2) low, an O(1) viscous drag per unit volume on the fringe's field nodes. Its
+// largest error is 0.031 -> 0.018 (of a drop of 2.4) from 11 to 21 points across, velocity
+// 0.0065 -> 0.0022. Quadratic donors (the default) take these to 0.0051 -> 0.0015 and
+// 0.0016 -> 0.0007; what remains converges at first order in velocity (L2 order 1.0). The bounds
+// guard these figures.
+TEST_CASE("Poiseuille flow across a static overlap: quadratic donors against bilinear ones", "[overset][mms]") {
+  const Errors coarse = overset_poiseuille_errors(11), fine = overset_poiseuille_errors(21);
+  const Errors linear = overset_poiseuille_errors(21, DonorOrder::Linear);
+  const auto [v_max, v_l2, p_max, p_l2] = orders(coarse, fine);
+  SUCCEED("orders 11 -> 21 across: velocity max " << v_max << ", L2 " << v_l2 << "; pressure max " << p_max << ", L2 " << p_l2 << " (errors "
+                                                   << coarse.v_max << " -> " << fine.v_max << ", " << coarse.p_max << " -> " << fine.p_max << "; L2 "
+                                                   << coarse.v_l2 << " -> " << fine.v_l2 << ", " << coarse.p_l2 << " -> " << fine.p_l2
+                                                   << "); bilinear donors on 21: " << linear.v_max << ", " << linear.p_max);
+  CHECK(fine.p_max < 0.002);
+  CHECK(fine.v_max < 0.001);
+  CHECK(fine.p_max < 0.12 * linear.p_max);
+  CHECK(fine.v_max < 0.4 * linear.v_max);
+  CHECK(p_max >= 1.5);
+  CHECK(v_l2 >= 0.9);
+}
+
+// Known defect 6: on the next grid (41 across, the patch 33) the run does not settle, with
+// bilinear or quadratic donors (|dv/dt| about 0.02 after 4000 steps; the largest pressure error
+// 0.031, against 0.0015 on 21 across).
 TEST_CASE("Poiseuille flow across a static overlap, 21 -> 41", "[.][overset_fine]") {
   const Errors coarse = overset_poiseuille_errors(21), fine = overset_poiseuille_errors(41);
   SUCCEED("pressure max " << coarse.p_max << " -> " << fine.p_max << ", velocity max " << coarse.v_max << " -> " << fine.v_max);

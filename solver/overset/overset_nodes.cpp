@@ -1,6 +1,7 @@
 #include "solver/overset/overset_nodes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -45,10 +46,57 @@ std::vector<int> blocks_of_grids(const DualMesh<D>& mesh, const connectivity::Do
   return block;
 }
 
+using Donors = std::vector<std::pair<std::size_t, double>>;
+
+void add_donor(Donors& d, std::size_t m, double w) {
+  auto it = std::find_if(d.begin(), d.end(), [m](const auto& e) { return e.first == m; });
+  if (it == d.end()) d.push_back({m, w});
+  else it->second += w;
+}
+
+// Quadratic donors: Lagrange weights over three points per direction of the donor grid, at the
+// receptor's parameters in its donor cell (recovered from the trilinear weights: xi = sum of the
+// weights of the corners with c & 1, and so on), the three points on the side of the cell nearer
+// the receptor. Across an O-grid seam the index wraps. Empty where the block has fewer than three
+// points in a direction or the stencil would reach a hole: the trilinear weights are kept there.
+template <int D>
+Donors quadratic_donors(const DualMesh<D>& mesh, int b, const connectivity::Receptor& r, const std::vector<int>& strength) {
+  const int dims[3] = {mesh.ni(b), mesh.nj(b), mesh.nk(b)};
+  const int cell[3] = {r.donor.i, r.donor.j, r.donor.k};
+  std::array<std::array<int, 3>, 3> index{};    // per direction, the three grid indices
+  std::array<std::array<double, 3>, 3> weight{};  // and their Lagrange weights
+  for (int d = 0; d < D; ++d) {
+    double t = 0;
+    for (int c = 0; c < 8; ++c)
+      if ((c >> d) & 1) t += r.weights[static_cast<std::size_t>(c)];
+    const int n = dims[d];
+    if (n < 3) return {};
+    const bool seam = d == 1 && mesh.node(b, 0, 0, 0) == mesh.node(b, 0, n - 1, 0);
+    int first = t < 0.5 ? cell[d] - 1 : cell[d];
+    if (!seam) first = std::clamp(first, 0, n - 3);
+    const double s = t + cell[d] - first;  // the receptor's coordinate over points first .. first+2
+    weight[static_cast<std::size_t>(d)] = {(s - 1) * (s - 2) / 2, -s * (s - 2), s * (s - 1) / 2};
+    for (int q = 0; q < 3; ++q) index[static_cast<std::size_t>(d)][static_cast<std::size_t>(q)] = seam ? ((first + q) % (n - 1) + (n - 1)) % (n - 1) : first + q;
+  }
+  Donors out;
+  const int nk = D == 3 ? 3 : 1;
+  for (int qk = 0; qk < nk; ++qk)
+    for (int qj = 0; qj < 3; ++qj)
+      for (int qi = 0; qi < 3; ++qi) {
+        const auto at = [&](int d, int q) { return index[static_cast<std::size_t>(d)][static_cast<std::size_t>(q)]; };
+        const auto w = [&](int d, int q) { return weight[static_cast<std::size_t>(d)][static_cast<std::size_t>(q)]; };
+        const std::size_t m = mesh.node(b, at(0, qi), at(1, qj), D == 3 ? at(2, qk) : 0);
+        if (strength[m] == 0) return {};
+        add_donor(out, m, w(0, qi) * w(1, qj) * (D == 3 ? w(2, qk) : 1.0));
+      }
+  return out;
+}
+
 }  // namespace
 
 template <int D>
-OversetNodes overset_nodes(const DualMesh<D>& mesh, const connectivity::DomainConnectivity& dci, const std::string& source, bool accept_orphans) {
+OversetNodes overset_nodes(const DualMesh<D>& mesh, const connectivity::DomainConnectivity& dci, const std::string& source, bool accept_orphans,
+                           DonorOrder order) {
   const std::vector<int> block = blocks_of_grids(mesh, dci, source);
   const bool planar = D == 2;
   if (!dci.orphans.empty() && !accept_orphans) {
@@ -80,20 +128,16 @@ OversetNodes overset_nodes(const DualMesh<D>& mesh, const connectivity::DomainCo
   for (std::size_t k = 0; k < n; ++k) o.role[k] = strength[k] == 2 ? NodeRole::Receptor : strength[k] == 1 ? NodeRole::Field : NodeRole::Hole;
   // Donors: the trilinear weights of the donor cell's corners (corner c at (i + c&1, j + (c>>1)&1,
   // k + c>>2); a planar cell uses corners 0..3). A seam node is one receptor: its first record counts.
-  std::map<std::size_t, std::vector<std::pair<std::size_t, double>>> donors_of;
+  std::map<std::size_t, Donors> donors_of;
   for (const connectivity::Receptor& r : dci.receptors) {
     const int b = block[static_cast<std::size_t>(r.grid)], bd = block[static_cast<std::size_t>(r.donor_grid)];
     const std::size_t node = mesh.node(b, r.ijk.i, r.ijk.j, r.ijk.k);
     if (donors_of.count(node)) continue;
-    std::vector<std::pair<std::size_t, double>> d;
-    for (int c = 0; c < (planar ? 4 : 8); ++c) {
-      const double w = r.weights[static_cast<std::size_t>(c)];
-      if (w == 0) continue;
-      const std::size_t m = mesh.node(bd, r.donor.i + (c & 1), r.donor.j + ((c >> 1) & 1), r.donor.k + (c >> 2));
-      auto it = std::find_if(d.begin(), d.end(), [m](const auto& e) { return e.first == m; });
-      if (it == d.end()) d.push_back({m, w});
-      else it->second += w;
-    }
+    Donors d = order == DonorOrder::Quadratic ? quadratic_donors(mesh, bd, r, strength) : Donors{};
+    if (d.empty())
+      for (int c = 0; c < (planar ? 4 : 8); ++c)
+        if (const double w = r.weights[static_cast<std::size_t>(c)]; w != 0)
+          add_donor(d, mesh.node(bd, r.donor.i + (c & 1), r.donor.j + ((c >> 1) & 1), r.donor.k + (c >> 2)), w);
     donors_of[node] = std::move(d);
   }
   for (std::size_t k = 0; k < n; ++k) {
@@ -114,7 +158,7 @@ OversetNodes overset_nodes(const DualMesh<D>& mesh, const connectivity::DomainCo
   return o;
 }
 
-template OversetNodes overset_nodes<2>(const DualMesh<2>&, const connectivity::DomainConnectivity&, const std::string&, bool);
-template OversetNodes overset_nodes<3>(const DualMesh<3>&, const connectivity::DomainConnectivity&, const std::string&, bool);
+template OversetNodes overset_nodes<2>(const DualMesh<2>&, const connectivity::DomainConnectivity&, const std::string&, bool, DonorOrder);
+template OversetNodes overset_nodes<3>(const DualMesh<3>&, const connectivity::DomainConnectivity&, const std::string&, bool, DonorOrder);
 
 }  // namespace towtank

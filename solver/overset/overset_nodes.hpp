@@ -32,12 +32,22 @@ struct OversetNodes {
   static OversetNodes all_field(std::size_t nodes);
 };
 
+// How a receptor takes its donors' values: Linear, the DCI's trilinear weights of the donor cell's
+// corners (exact for linear fields on any grid); Quadratic, Lagrange weights over three points per
+// direction around the donor cell (exact for quadratics in the donor grid's parameters, O(h^3)
+// for smooth fields), falling back to Linear where that stencil would reach a hole or leave the
+// grid. Linear interpolation of a curved profile leaves an O(h^2) error at the receptors, an O(1)
+// viscous force on the fringe's field nodes: an extra pressure drop across an overlap, 6-12 times
+// the quadratic donors' (known defect 6, docs/flow-solver.md).
+enum class DonorOrder { Linear, Quadratic };
+
 // Maps the DCI onto the mesh: its grids are the mesh's blocks of the same names, with the same
 // dimensions. A mesh node shared by several block points (an O-grid seam) is a receptor if one
 // of them is, else a field node if one is. Orphans (receptors without a donor) are refused,
 // naming the grid, the point and its position, unless `accept_orphans`: then they keep their
 // values like holes. `source` names the DCI in messages (an InputError).
 template <int D>
-OversetNodes overset_nodes(const DualMesh<D>& mesh, const connectivity::DomainConnectivity& dci, const std::string& source, bool accept_orphans = false);
+OversetNodes overset_nodes(const DualMesh<D>& mesh, const connectivity::DomainConnectivity& dci, const std::string& source, bool accept_orphans = false,
+                           DonorOrder order = DonorOrder::Quadratic);
 
 }  // namespace towtank

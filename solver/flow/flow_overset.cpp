@@ -1,0 +1,90 @@
+// The flow solver on overset grids: the connectivity's node roles (set_overset), the receptors'
+// interpolation, and the pressure level of a closed overset domain (docs/flow-solver.md,
+// "Overset grids"). The receptors' rows of the pressure matrix and their velocities in the face
+// fluxes are in incompressible_flow.cpp (build_pressure_pattern, correct_pressure).
+#include "shared/error.hpp"
+#include "solver/flow/incompressible_flow.hpp"
+
+namespace towtank {
+
+template <int D>
+void IncompressibleFlow<D>::set_overset(OversetNodes nodes) {
+  if (nodes.role.size() != mesh_.nodes())
+    throw std::invalid_argument("set_overset: " + std::to_string(nodes.role.size()) + " roles for " + std::to_string(mesh_.nodes()) + " nodes");
+  for (const auto& e : mesh_.boundary_faces())
+    if (patches_[static_cast<std::size_t>(e.patch)].kind == BoundaryKind::Overset && nodes.role[e.node] == NodeRole::Field)
+      throw InputError("overset side " + mesh_.patch_name(e.patch) + ": " + mesh_.describe(e.node) +
+                       " is a field point of the connectivity, so nothing gives its values. Its grid must overlap another one there "
+                       "(an overset side's points are receptors); or give the side a boundary condition");
+  overset_ = std::move(nodes);
+  setup_equations();
+}
+
+// f_r = sum_d w_d f_d at the owned receptors, in order (a receptor may be another's donor), then
+// the halo exchanged.
+template <int D>
+void IncompressibleFlow<D>::interpolate_receptors(Components& f) const {
+  if (overset_.receptors.empty()) return;
+  for (std::size_t r = 0; r < overset_.receptors.size(); ++r) {
+    const std::size_t k = overset_.receptors[r];
+    if (!part_->owns(k)) continue;
+    for (std::size_t c = 0; c < D; ++c) {
+      double sum = 0;
+      for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) sum += overset_.donors[e].second * f[c][overset_.donors[e].first];
+      f[c][k] = sum;
+    }
+  }
+  exchange(f);
+}
+
+// A closed domain's pressure is fixed at one node (its level), whose continuity is then not
+// solved. On one grid the continuity rows sum to the boundary's net flux, spread by volume, so the
+// level node's row holds by itself. On overset grids they do not sum to zero (fluxes into
+// receptors cross no other field cell), and the remainder would collect at the level node as a
+// point source. Spread it too: a uniform source lambda per unit volume over the field nodes,
+// p = p_a + lambda p_b with A p_b = -V (solved once per matrix) and lambda chosen so that the
+// level node's continuity holds. lambda is O(h^2), as the boundary's remainder. Returns the
+// pressure iterations it took.
+template <int D>
+int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>& predicted, double level_source, bool first) {
+  const std::size_t lo = part_->first(), hi = part_->last();
+  int iterations = 0;
+  if (first) {
+    std::vector<double> b(hi - lo, 0.0), x = level_response_.empty() ? std::vector<double>(hi - lo, 0.0) : owned_part(level_response_);
+    for (std::size_t k = lo; k < hi; ++k)
+      if (field(k) && !pressure_fixed_[k]) b[k - lo] = -mesh_.volume(k);
+    iterations = solve(pressure_solver_, pressure_matrix_, b, x, false, "pressure").iterations;
+    level_response_.assign(mesh_.nodes(), 0.0);
+    set_owned_part(level_response_, x);
+    part_->exchange({&level_response_});
+  }
+  // Net outflow of the level node with p_ (and the predicted fluxes), and with p_b alone.
+  double out_a = 0, out_b = 0;
+  if (part_->owns(level_node_)) {
+    for (std::size_t i = 0; i < local_faces_.size(); ++i) {
+      const auto& face = mesh_.faces()[local_faces_[i]];
+      if (face.a != level_node_ && face.b != level_node_) continue;
+      const double sign = face.a == level_node_ ? 1.0 : -1.0;
+      double fa = predicted[local_faces_[i]], fb = 0;
+      for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t)
+        fa += term_value_[t] * p_[terms_[t].node], fb += term_value_[t] * level_response_[terms_[t].node];
+      out_a += sign * fa, out_b += sign * fb;
+    }
+    out_a += boundary_outflow(level_node_) - level_source;
+    out_b -= mesh_.volume(level_node_);
+  }
+  const double lambda = -part_->sum(out_a) / part_->sum(out_b);
+  for (std::size_t k = 0; k < p_.size(); ++k) p_[k] += lambda * level_response_[k];
+  return iterations;
+}
+
+// This file's members of both instantiations (the class is instantiated in incompressible_flow.cpp).
+#define TOWTANK_OVERSET_MEMBERS(D)                                                                              \
+  template void IncompressibleFlow<D>::set_overset(OversetNodes);                                               \
+  template void IncompressibleFlow<D>::interpolate_receptors(Components&) const;                                \
+  template int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>&, double, bool);
+TOWTANK_OVERSET_MEMBERS(2)
+TOWTANK_OVERSET_MEMBERS(3)
+#undef TOWTANK_OVERSET_MEMBERS
+
+}  // namespace towtank
