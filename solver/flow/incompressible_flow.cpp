@@ -353,7 +353,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
     // A receptor's row is scaled like a continuity row, by sum_f D_f alpha_f over its faces (the
     // diagonal it would have): rows of one size keep the AMG's strength of connection meaningful.
     receptor_scale_.assign(overset_.receptors.size(), 0.0);
-    {
+    if (!overset_.receptors.empty()) {
       std::vector<double> laplace(n, 0.0);
       for (std::size_t f : local_faces_) {
         const double c = face_d(faces[f].a, faces[f].b) * alpha_[f];
