@@ -233,12 +233,13 @@ Errors overset_manufactured_errors(int n) {
 
 }  // namespace
 
-// Known defect 6 (docs/flow-solver.md): a closed domain on overset grids. Its continuity rows
-// do not sum to zero (fluxes into receptors cross no other field cell), so the remainder is spread
-// as a uniform source (balance_closed_overset). That source is O(h^2) in flux but O(1) against the
-// pressure operator where cells are viscous-dominated, and the pressure error converges slowly:
-// 25 -> 49 gives max errors 0.0065 -> 0.0039 (velocity) and 0.0072 -> 0.0042 (pressure).
-TEST_CASE("a manufactured solution in a closed domain across a static overlap", "[.][overset_closed]") {
+// A closed domain on overset grids: its continuity rows do not sum to zero (fluxes into receptors
+// cross no other field cell), so the remainder is spread as a uniform source
+// (balance_closed_overset). With quadratic donors the manufactured solution converges at second
+// order, 25 -> 49: velocity max 2.12, L2 2.02, pressure max 1.86, L2 1.97 (fine errors 0.00027,
+// 0.0011). With bilinear donors it did not (pressure max 0.0072 -> 0.0042: known defect 6).
+// About five minutes: not in CI (scripts/validate.sh does not run it either; unit_tests "[overset_mms]").
+TEST_CASE("a manufactured solution in a closed domain across a static overlap", "[.][overset_mms]") {
   const Errors coarse = overset_manufactured_errors(25), fine = overset_manufactured_errors(49);
   const auto [v_max, v_l2, p_max, p_l2] = orders(coarse, fine);
   SUCCEED("orders 25 -> 49 (background; the patch 17 -> 33): velocity max " << v_max << ", L2 " << v_l2 << "; pressure max " << p_max << ", L2 "
