@@ -229,9 +229,9 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
         const double b = solved(end) ? -0.5 * project(end, face.area).dot(w) : 0.0;
         terms_.push_back({node, 0.5 * alpha * d.dot(w), b, end});
       }
-      // A receptor's velocity is its donors', sum_d w_d (h_d - D_d P G p_d): implicit in the
-      // pressure as a field node's is (lagged, the grids' continuity converged only over many
-      // correctors, and the steady manufactured solution did not settle).
+      // A receptor's velocity is its donors', sum_d w_d (h_d - D_d P G p_d), with the pressure
+      // part implicit as at a field node. (Taken from the last corrector instead, the grids'
+      // continuity converged only over many correctors and a steady solution did not settle.)
       if (const std::size_t r = receptor_index_[end]; r != SparseMatrix::npos)
         for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) {
           const auto& [donor, wd] = overset_.donors[e];
@@ -252,14 +252,11 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
   for (std::size_t i = 0; i < local_faces_.size(); ++i)
     for (std::size_t end : {faces[local_faces_[i]].a, faces[local_faces_[i]].b})
       if (part_->owns(end)) faces_of[end - lo].push_back(i);
-  std::vector<std::size_t> receptor_of(hi - lo, SparseMatrix::npos);
-  for (std::size_t r = 0; r < overset_.receptors.size(); ++r)
-    if (part_->owns(overset_.receptors[r])) receptor_of[overset_.receptors[r] - lo] = r;
   pressure_matrix_.clear();
   pressure_matrix_.reserve(hi - lo, 25);
   for (std::size_t k = lo; k < hi; ++k) {
     if (pressure_fixed_[k]) pressure_matrix_.add(static_cast<long>(k), 0.0);
-    else if (const std::size_t r = receptor_of[k - lo]; r != SparseMatrix::npos) {
+    else if (const std::size_t r = receptor_index_[k]; r != SparseMatrix::npos) {
       pressure_matrix_.add(static_cast<long>(k), 0.0);
       for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
         if (!pressure_fixed_[overset_.donors[e].first]) pressure_matrix_.add(static_cast<long>(overset_.donors[e].first), 0.0);
@@ -283,7 +280,7 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
   }
   receptor_entry_.assign(overset_.donors.size(), SparseMatrix::npos);
   for (std::size_t k = lo; k < hi; ++k)
-    if (const std::size_t r = receptor_of[k - lo]; r != SparseMatrix::npos)
+    if (const std::size_t r = receptor_index_[k]; r != SparseMatrix::npos && !pressure_fixed_[k])
       for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
         receptor_entry_[e] = pressure_matrix_.find(k - lo, static_cast<long>(overset_.donors[e].first));
 }
@@ -364,6 +361,8 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
         if (!part_->owns(k) || pressure_fixed_[k]) continue;
         receptor_scale_[r] = laplace[k];
         value[a.row_start()[k - lo]] = laplace[k];
+        for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
+          if (receptor_entry_[e] != SparseMatrix::npos) value[receptor_entry_[e]] -= laplace[k] * overset_.donors[e].second;
       }
     }
     for (std::size_t i = 0; i < local_faces_.size(); ++i) {
@@ -404,7 +403,6 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
     for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) {
       const auto& [donor, w] = overset_.donors[e];
       if (pressure_fixed_[donor]) rhs[k] += receptor_scale_[r] * w * p_[donor];
-      else if (first) a.mutable_values()[receptor_entry_[e]] -= receptor_scale_[r] * w;
     }
   }
   for (const FixedTerm& ft : fixed_terms_) rhs[ft.row] -= ft.sign * term_value_[ft.term] * p_[terms_[ft.term].node];
