@@ -338,14 +338,14 @@ TEST_CASE("Poiseuille flow across a static overlap: quadratic donors against bil
   CHECK(v_l2 >= 0.9);
 }
 
-// Known defect 6: on the next grid (41 across, the patch 33) the run with two PISO correctors
-// (the default; then more while a corrector changes the velocity by more than 1e-3 of its
-// largest value) does not settle: |dv/dt| stays about 0.02 after 4000 steps, with bilinear or
-// quadratic donors. With four correctors or more it settles (four and six give the same errors),
-// and they go on converging: velocity max 0.00071 -> 0.00025, pressure max 0.0015 -> 0.00052
-// (orders 1.5). Minutes: not in CI.
-TEST_CASE("Poiseuille flow across a static overlap, 21 -> 41, four correctors", "[.][overset_fine]") {
-  const Errors coarse = overset_poiseuille_errors(21, DonorOrder::Quadratic, 0.05, 4), fine = overset_poiseuille_errors(41, DonorOrder::Quadratic, 0.05, 4);
+// Known defect 6: on the next grid (41 across, the patch 33; nu dt / h^2 = 8) the default two
+// PISO correctors do not settle: a mode at the outlet's corners keeps |dv/dt| about 1e-4 (before
+// the receptors joined the momentum solve, a mode in the fringe kept it at 0.02). Three
+// correctors settle in 73 steps; so do two at half the time step (141 steps). The errors go on
+// converging: velocity max 0.00071 -> 0.00025, pressure max 0.0015 -> 0.00052 (orders 1.5).
+// Minutes: not in CI.
+TEST_CASE("Poiseuille flow across a static overlap, 21 -> 41, three correctors", "[.][overset_fine]") {
+  const Errors coarse = overset_poiseuille_errors(21, DonorOrder::Quadratic, 0.05, 3), fine = overset_poiseuille_errors(41, DonorOrder::Quadratic, 0.05, 3);
   const auto [v_max, v_l2, p_max, p_l2] = orders(coarse, fine);
   SUCCEED("orders 21 -> 41: velocity max " << v_max << ", L2 " << v_l2 << "; pressure max " << p_max << ", L2 " << p_l2 << " (errors " << coarse.v_max
                                              << " -> " << fine.v_max << ", " << coarse.p_max << " -> " << fine.p_max << ")");

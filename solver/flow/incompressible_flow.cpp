@@ -174,9 +174,13 @@ typename IncompressibleFlow<D>::Momentum IncompressibleFlow<D>::assemble_momentu
     if (solved(k))
       for (std::size_t e = mesh_.boundary_start(k); e < mesh_.boundary_start(k + 1); ++e)
         m.diagonal[k] += convecting(flux_b_[e], flux_b_prev_[e], extrapolate);
-  // The row of a velocity condition, a receptor or a hole is the identity (its off-diagonal
-  // entries were left at zero).
-  for (std::size_t k = first; k < last; ++k) value[momentum_diagonal_[k - first]] = solved(k) ? m.diagonal[k] : 1.0;
+  // The row of a velocity condition or a hole is the identity (its off-diagonal entries were left
+  // at zero). A receptor's is v_r - sum_d w_d v_d = 0, scaled like a solved row (by the diagonal
+  // it would have): the grids' velocities are coupled inside the momentum solve.
+  for (std::size_t k = first; k < last; ++k) value[momentum_diagonal_[k - first]] = solved(k) || receptor_index_[k] != SparseMatrix::npos ? m.diagonal[k] : 1.0;
+  for (std::size_t r = 0; r < overset_.receptors.size(); ++r)
+    for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
+      if (momentum_donor_entry_[e] != SparseMatrix::npos) value[momentum_donor_entry_[e]] -= m.diagonal[overset_.receptors[r]] * overset_.donors[e].second;
   m.matrix = &momentum_matrix_;
   return m;
 }
@@ -202,8 +206,16 @@ void IncompressibleFlow<D>::build_momentum_pattern() {
       momentum_matrix_.add(static_cast<long>(col), 0.0);
       momentum_off_[slot] = entry++;
     }
+    if (const std::size_t r = receptor_index_[k]; r != SparseMatrix::npos)  // a receptor's row: its donors
+      for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) momentum_matrix_.add(static_cast<long>(overset_.donors[e].first), 0.0);
+    entry = momentum_matrix_.cols().size();
     momentum_matrix_.end_row();
   }
+  momentum_donor_entry_.assign(overset_.donors.size(), SparseMatrix::npos);
+  for (std::size_t k = lo; k < hi; ++k)
+    if (const std::size_t r = receptor_index_[k]; r != SparseMatrix::npos)
+      for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
+        momentum_donor_entry_[e] = momentum_matrix_.find(k - lo, static_cast<long>(overset_.donors[e].first));
 }
 
 // The Rhie-Chow flux's terms (the coefficients in the comment of correct_pressure) with their
@@ -563,7 +575,9 @@ StepReport IncompressibleFlow<D>::step() {
     for (std::size_t c = 0; c < D; ++c) {
       std::vector<double> b(hi - lo);
       for (std::size_t k = lo; k < hi; ++k)
-        b[k - lo] = !solved(k) ? vel_[c][k] : m.rhs[c][k] - mesh_.volume(k) * grad_p[k][static_cast<int>(c)];
+        b[k - lo] = receptor_index_[k] != SparseMatrix::npos ? 0.0
+                    : !solved(k)                              ? vel_[c][k]
+                                                              : m.rhs[c][k] - mesh_.volume(k) * grad_p[k][static_cast<int>(c)];
       std::vector<double> own = owned_part(vel_[c]);
       report.momentum_iterations += solve(momentum_solver_, *m.matrix, b, own, c == 0, equations[c]).iterations;
       set_owned_part(vel_[c], own);

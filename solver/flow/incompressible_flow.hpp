@@ -258,6 +258,7 @@ class IncompressibleFlow {
   SparseMatrix momentum_matrix_;
   std::vector<std::size_t> momentum_diagonal_;  // entry of each owned row's diagonal
   std::vector<std::size_t> momentum_off_;       // per local face: entry of b in row a, of a in row b (npos: not a solved row)
+  std::vector<std::size_t> momentum_donor_entry_;  // per overset_.donors entry: its entry in the receptor's momentum row (npos: not owned)
   // F_f = predicted_f + sum_t c_t p_(node_t) over the face's terms, c_t = D_f a_t + D_(end_t) b_t.
   struct FaceTerm {
     std::size_t node;
