@@ -47,6 +47,7 @@ target_sources(towtank_solver PRIVATE
   flow/wall_forces.cpp
   flow/point_probes.cpp
   flow/flow_case.cpp
+  overset/overset_case.cpp
   cli/run_command.cpp
 )
 target_link_libraries(towtank_solver PUBLIC towtank::hypre MPI::MPI_CXX PRIVATE muparser::muparser)

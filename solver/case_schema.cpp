@@ -3,6 +3,7 @@
 #include "shared/grid_source.hpp"
 #include "solver/flow/flow_case.hpp"
 #include "solver/motions/motion_case.hpp"
+#include "solver/overset/overset_case.hpp"
 #include "solver/propeller/propeller_case.hpp"
 #include "solver/waves/wave_case.hpp"
 
@@ -43,6 +44,7 @@ const config::SectionSpec& case_schema() {
     s.keys = {
         section("case", about, "what the case is").required(),
         section_list("grids", grid_source_spec(), "the grids of the case, read from Plot3D files or generated").items(1),
+        section("overset", overset::overset_spec(), "run on the overlapping grids of an assembly file instead of `grids:` (docs/flow-solver.md, Overset grids)"),
         section("flow", flow, "flow conditions"),
         section("time", time, "time stepping"),
         section_list("bodies", body, "bodies that move: mass properties and degrees of freedom (Eqs. 34-45)").items(1),

@@ -49,4 +49,5 @@ add_test(NAME cli.run_flow COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_flow
 add_test(NAME cli.run_flow_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_flow_mpi.sh $<TARGET_FILE:towtank>)
 set_tests_properties(cli.run_flow_mpi PROPERTIES PROCESSORS 2)
 add_test(NAME cli.suggar_like COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/suggar_like.sh $<TARGET_FILE:suggar_like> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.run_overset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_overset.sh $<TARGET_FILE:towtank> $<TARGET_FILE:suggar_like>)
 add_test(NAME cli.protocol COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/protocol.sh $<TARGET_FILE:towtank> $<TARGET_FILE:suggar_like> ${PROJECT_SOURCE_DIR})

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <memory>
+#include <optional>
 
 #include "shared/atomic_file.hpp"
 #include "shared/error.hpp"
@@ -21,6 +23,7 @@
 #include "solver/flow/incompressible_flow.hpp"
 #include "solver/flow/point_probes.hpp"
 #include "solver/flow/wall_forces.hpp"
+#include "solver/overset/overset_case.hpp"
 
 namespace towtank {
 namespace {
@@ -28,6 +31,7 @@ namespace {
 struct RunArgs {
   std::string case_file, output, restart;
   long checkpoint_every = 0;
+  overset::BackendOverrides connectivity;
 };
 
 volatile std::sig_atomic_t g_signal = 0;
@@ -59,30 +63,43 @@ long restart_from(const std::filesystem::path& file, double dt, IncompressibleFl
 
 // The case's blocks: all planar (nk = 1) or one cell thick (nk = 2, their k = 0 plane) for the
 // 2D solver, or all with nk >= 3 for the 3D solver. Blocks of all `grids:` entries form one
-// mesh, joined where their points coincide.
+// mesh, joined where their points coincide; with `overset:` the blocks are the assembly's grids,
+// joined only within a grids[] entry of the assembly file.
 struct CaseBlocks {
   std::vector<StructuredBlock> blocks;
+  std::vector<int> groups;  // per block (empty: one group)
   int dimension = 2;
+  std::optional<overset::OversetCase> overset;
 };
 
-CaseBlocks case_blocks(const config::Section& c) {
-  if (!c.has("grids")) throw InputError("the case has no grids: the flow solver needs one");
+CaseBlocks case_blocks(const config::Section& c, const std::filesystem::path& output, const overset::BackendOverrides& overrides) {
   CaseBlocks out;
-  std::vector<std::pair<const config::Section*, StructuredBlock>> all;
-  for (const config::Section& entry : c.list("grids")) {
-    LoadedGrid g = load_grid_source(entry);
-    for (StructuredBlock& b : g.blocks) {
-      for (const auto& other : all)
-        if (other.second.name() == b.name()) entry.fail("name", "a second block named '" + b.name() + "'; block names must be unique (boundaries name them)");
-      all.push_back({&entry, std::move(b)});
+  using Fail = std::function<void(const std::string&)>;
+  std::vector<std::pair<Fail, StructuredBlock>> all;
+  if (c.has("overset")) {
+    const config::Section& o = c.section("overset");
+    if (c.has("grids")) o.fail("assembly", "the grids come from the assembly file: remove the case's `grids:` (or `overset:`)");
+    out.overset = overset::overset_case(o, output, overrides);
+    overset::AssemblyBlocks a = overset::assembly_blocks(out.overset->assembly);
+    out.groups = a.groups;
+    for (StructuredBlock& b : a.blocks) all.push_back({[&o, file = out.overset->assembly_file](const std::string& m) { o.fail("assembly", file + ": " + m); }, std::move(b)});
+  } else {
+    if (!c.has("grids")) throw InputError("the case has no grids: the flow solver needs `grids:`, or `overset:` with an assembly file");
+    for (const config::Section& entry : c.list("grids")) {
+      LoadedGrid g = load_grid_source(entry);
+      for (StructuredBlock& b : g.blocks) {
+        for (const auto& other : all)
+          if (other.second.name() == b.name()) entry.fail("name", "a second block named '" + b.name() + "'; block names must be unique (boundaries name them)");
+        all.push_back({[&entry](const std::string& m) { entry.fail("name", m); }, std::move(b)});
+      }
     }
   }
   const auto spatial = std::find_if(all.begin(), all.end(), [](const auto& e) { return e.second.nk() >= 3; });
   out.dimension = spatial == all.end() ? 2 : 3;
-  for (auto& [entry, b] : all) {
+  for (auto& [fail, b] : all) {
     if (out.dimension == 3 && b.nk() < 3)
-      entry->fail("name", "block '" + b.name() + "' has nk = " + std::to_string(b.nk()) + " but block '" + spatial->second.name() + "' has nk = " +
-                              std::to_string(spatial->second.nk()) + ": a grid is planar (2D: every nk 1 or 2) or spatial (3D: every nk >= 3)");
+      fail("block '" + b.name() + "' has nk = " + std::to_string(b.nk()) + " but block '" + spatial->second.name() + "' has nk = " +
+           std::to_string(spatial->second.nk()) + ": a grid is planar (2D: every nk 1 or 2) or spatial (3D: every nk >= 3)");
     if (out.dimension == 3 || b.is_planar()) {
       out.blocks.push_back(std::move(b));
       continue;
@@ -93,6 +110,17 @@ CaseBlocks case_blocks(const config::Section& c) {
     out.blocks.push_back(std::move(plane));
   }
   return out;
+}
+
+// The patches the assembly makes overset sides (none without `overset:`).
+template <int D>
+std::vector<bool> overset_patches(const CaseBlocks& g) {
+  std::vector<bool> patches;
+  if (!g.overset) return patches;
+  const auto sides = overset::overset_sides(g.overset->assembly);
+  for (std::size_t b = 0; b < sides.size(); ++b)
+    for (int s = 0; s < DualMesh<D>::sides; ++s) patches.push_back(sides[b][static_cast<std::size_t>(s)]);
+  return patches;
 }
 
 template <int D>
@@ -108,6 +136,14 @@ void write_fields(const std::filesystem::path& dir, const std::string& name, con
       pressure[local] = flow.p()[n];
     }
     fields.push_back({{"velocity", 3, velocity}, {"pressure", 1, pressure}});
+    if (flow.overset().receptors.empty() && flow.overset().count(NodeRole::Hole) == 0) continue;
+    std::vector<double> iblank(blocks[b].point_count());  // Plot3D's convention: 1 field, 0 hole, -1 receptor
+    for (std::size_t local = 0; local < blocks[b].point_count(); ++local) {
+      const IJK q = blocks[b].ijk(local);
+      const NodeRole role = flow.overset().role[mesh.node(static_cast<int>(b), q.i, q.j, q.k)];
+      iblank[local] = role == NodeRole::Field ? 1.0 : role == NodeRole::Hole ? 0.0 : -1.0;
+    }
+    fields.back().push_back({"iblank", 1, iblank});
   }
   series.add(flow.time(), write_vtk_multiblock(dir, name, blocks, fields));
 }
@@ -154,7 +190,7 @@ void write_line_sample(const config::Section& s, std::ofstream& out, const std::
   const long n = s.get_int("points");
   std::vector<ProbePoint> points;
   for (long k = 0; k < n; ++k) points.push_back({s.get_text("name") + "[" + std::to_string(k) + "]", from + (to - from) * (double(k) / double(n - 1))});
-  const PointProbes<D> line(blocks, mesh, points, where);
+  const PointProbes<D> line(blocks, mesh, points, where, flow.overset().count(NodeRole::Hole) ? &flow.overset().role : nullptr);
   for (std::size_t k = 0; k < line.size(); ++k) {
     std::vector<double> values;
     for (const std::vector<double>* f : sampled_fields(flow)) values.push_back(line.value(k, *f));
@@ -205,7 +241,7 @@ void write_samples(const config::Section& c, const std::filesystem::path* dir, c
 // One line per block side: its condition, or what it is joined to.
 template <int D>
 void log_patches(const DualMesh<D>& mesh, const std::vector<BoundaryCondition<D>>& bcs) {
-  static const char* kinds[] = {"wall", "inlet", "outlet", "slip", "far_field"};
+  static const char* kinds[] = {"wall", "inlet", "outlet", "slip", "far_field", "overset"};
   std::vector<int> faces(static_cast<std::size_t>(mesh.patch_count()), 0);
   for (const auto& e : mesh.boundary_faces()) ++faces[static_cast<std::size_t>(e.patch)];
   for (int p = 0; p < mesh.patch_count(); ++p)
@@ -242,21 +278,27 @@ std::string forces_row(long n, double time, const WallForce<D>& f, double force_
 }
 
 template <int D>
-int run_on(const RunArgs& a, RunContext& r, const std::vector<StructuredBlock>& blocks) {
+int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
   using Vector = typename DualMesh<D>::Vector;
   const config::Section& c = r.config;
+  const std::vector<StructuredBlock>& blocks = grid.blocks;
   std::vector<std::string> names;
   for (const StructuredBlock& b : blocks) names.push_back(b.name());
   const std::vector<PeriodicPair> periodic = periodic_pairs(c, names, D);
   const DualMesh<D> mesh = [&] {
     try {
-      return DualMesh<D>(blocks, periodic);
+      return DualMesh<D>(blocks, periodic, grid.groups);
     } catch (const InputError& e) {
       throw InputError(a.case_file + ": the grid: " + e.what());
     }
   }();
-  const std::vector<BoundaryCondition<D>> bcs = boundary_conditions(c, mesh);
+  const std::vector<BoundaryCondition<D>> bcs = boundary_conditions(c, mesh, overset_patches<D>(grid));
   IncompressibleFlow<D> flow(mesh, bcs, flow_options(c), MPI_COMM_WORLD);
+  std::unique_ptr<overset::ConnectivityBackend> connectivity;
+  if (grid.overset) {
+    auto t = r.timers.scope("overset setup");  // the connectivity and the solver's node roles and patterns
+    connectivity = overset::connect_overset(*grid.overset, mesh, flow);
+  }
   // Under mpirun the ranks share the nodes; rank 0 writes every file.
   const bool root = flow.partition().rank() == 0;
   const Eigen::Vector3d initial = c.section("flow").get_vector("initial_velocity");
@@ -315,7 +357,7 @@ int run_on(const RunArgs& a, RunContext& r, const std::vector<StructuredBlock>& 
   std::vector<ProbePoint> probe_points;
   if (c.has("probes"))
     for (const config::Section& pr : c.list("probes")) probe_points.push_back({pr.get_text("name"), pr.get_vector("point")});
-  const PointProbes<D> probes(blocks, mesh, probe_points, a.case_file);
+  const PointProbes<D> probes(blocks, mesh, probe_points, a.case_file, flow.overset().count(NodeRole::Hole) ? &flow.overset().role : nullptr);
   if (!probes.empty() && root) {
     if (!a.restart.empty()) truncate_history(r.output / "probes.csv", double(first - 1));
     probes_csv.open(r.output / "probes.csv", mode);
@@ -391,6 +433,12 @@ int run_on(const RunArgs& a, RunContext& r, const std::vector<StructuredBlock>& 
     return 1;
   }
   history.close();
+  if (connectivity) {
+    connectivity->shutdown();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() + connectivity->wait_seconds();
+    spdlog::info("connectivity: {} requests, {:.3f} s waiting for it ({:.3f} s of that the assembly itself): {:.2f} % of the run", connectivity->requests(),
+                 connectivity->wait_seconds(), connectivity->assembly_seconds(), 100 * connectivity->wait_seconds() / wall);
+  }
   flow.gather_fields();
   if (!root) return 0;
   {
@@ -405,8 +453,13 @@ int run_on(const RunArgs& a, RunContext& r, const std::vector<StructuredBlock>& 
 
 int run_flow(const RunArgs& a) {
   RunContext r = open_run(a.case_file, a.output);
-  CaseBlocks grid = case_blocks(r.config);
-  return grid.dimension == 2 ? run_on<2>(a, r, grid.blocks) : run_on<3>(a, r, grid.blocks);
+  CaseBlocks grid = case_blocks(r.config, r.output, a.connectivity);
+  try {
+    return grid.dimension == 2 ? run_on<2>(a, r, grid) : run_on<3>(a, r, grid);
+  } catch (const overset::ConnectivityLost& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
 }
 
 }  // namespace
@@ -419,6 +472,10 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--checkpoint-every", a->checkpoint_every, "write OUTPUT/checkpoint.h5 every N steps (and on SIGINT/SIGTERM always)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--restart", a->restart, "continue from a checkpoint (same case, same time step)")->check(CLI::ExistingFile);
+  cmd->add_option("--connectivity", a->connectivity.kind, "overset cases: inprocess, daemon or replay (default: the case's overset.connectivity)");
+  cmd->add_option("--run-dir", a->connectivity.run_dir, "daemon: the run directory suggar_like serve uses (default: OUTPUT/run)");
+  cmd->add_option("--record", a->connectivity.record_dir, "overset cases: also write every DCI into this folder (for --connectivity replay)");
+  cmd->add_option("--replay", a->connectivity.replay_dir, "replay: the folder of recorded DCI files");
   cmd->callback([a, &run] { run = [a] { return run_flow(*a); }; });
 }
 

@@ -220,15 +220,19 @@ std::vector<bool> force_walls(const config::Section& forces, const DualMesh<D>& 
 }
 
 template <int D>
-std::vector<BoundaryCondition<D>> boundary_conditions(const config::Section& c, const DualMesh<D>& mesh) {
+std::vector<BoundaryCondition<D>> boundary_conditions(const config::Section& c, const DualMesh<D>& mesh, const std::vector<bool>& overset) {
   using BC = BoundaryCondition<D>;
   std::vector<BC> patches(static_cast<std::size_t>(mesh.patch_count()));
+  for (std::size_t p = 0; p < overset.size(); ++p)
+    if (overset[p]) patches[p] = BC::overset();
   if (!c.has("boundaries")) return patches;
   for (const config::Section& b : c.list("boundaries")) {
     if (b.get_text("type") == "periodic") continue;  // joined when the mesh was built (periodic_pairs)
     const int patch = patch_of(b, "side", b.get_text("side"), mesh);
     if (!has_faces(mesh, patch))
       b.fail("side", "'" + b.get_text("side") + "' is joined to another block or to itself (an interface or O-grid seam): it takes no condition; remove the entry");
+    if (static_cast<std::size_t>(patch) < overset.size() && overset[static_cast<std::size_t>(patch)])
+      b.fail("side", "'" + b.get_text("side") + "' is an overset side of the assembly: the connectivity gives its values; remove the entry (or change the side's kind in the assembly file)");
     const std::string& type = b.get_text("type");
     BC& bc = patches[static_cast<std::size_t>(patch)];
     auto velocity = [&] { return typename BC::Vector(b.get_vector("velocity").head<D>()); };
@@ -246,8 +250,8 @@ std::vector<BoundaryCondition<D>> boundary_conditions(const config::Section& c, 
 
 template std::vector<bool> force_walls<2>(const config::Section&, const DualMesh<2>&);
 template std::vector<bool> force_walls<3>(const config::Section&, const DualMesh<3>&);
-template std::vector<BoundaryCondition<2>> boundary_conditions<2>(const config::Section&, const DualMesh<2>&);
-template std::vector<BoundaryCondition<3>> boundary_conditions<3>(const config::Section&, const DualMesh<3>&);
+template std::vector<BoundaryCondition<2>> boundary_conditions<2>(const config::Section&, const DualMesh<2>&, const std::vector<bool>&);
+template std::vector<BoundaryCondition<3>> boundary_conditions<3>(const config::Section&, const DualMesh<3>&, const std::vector<bool>&);
 
 FlowOptions flow_options(const config::Section& c) {
   const config::Section& flow = c.section("flow");

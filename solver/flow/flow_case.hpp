@@ -22,11 +22,11 @@ std::vector<bool> force_walls(const config::Section& forces, const DualMesh<D>& 
 // listed, naming each other.
 std::vector<PeriodicPair> periodic_pairs(const config::Section& c, const std::vector<std::string>& blocks, int dimension);
 
-// Conditions per patch of the mesh (2D per block); patches not listed are no-slip walls. An
-// entry naming an unknown block, or a side joined to another block (an interface, a seam), is
-// refused with its file and line.
+// Conditions per patch of the mesh (2D per block); patches not listed are no-slip walls, those
+// `overset` marks are overset sides. An entry naming an unknown block, a side joined to another
+// block (an interface, a seam) or an overset side is refused with its file and line.
 template <int D>
-std::vector<BoundaryCondition<D>> boundary_conditions(const config::Section& c, const DualMesh<D>& mesh);
+std::vector<BoundaryCondition<D>> boundary_conditions(const config::Section& c, const DualMesh<D>& mesh, const std::vector<bool>& overset = {});
 FlowOptions flow_options(const config::Section& c);
 
 }  // namespace towtank

@@ -10,7 +10,8 @@
 namespace towtank {
 
 template <int D>
-PointProbes<D>::PointProbes(const std::vector<StructuredBlock>& blocks, const DualMesh<D>& mesh, std::vector<ProbePoint> probes, const std::string& where) {
+PointProbes<D>::PointProbes(const std::vector<StructuredBlock>& blocks, const DualMesh<D>& mesh, std::vector<ProbePoint> probes, const std::string& where,
+                            const std::vector<NodeRole>* roles) {
   std::vector<std::unique_ptr<connectivity::GridLocator>> locators;
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     bool seam = true;  // j = 0 and j = nj-1 are one surface: the cell walk wraps
@@ -23,15 +24,24 @@ PointProbes<D>::PointProbes(const std::vector<StructuredBlock>& blocks, const Du
     ProbePoint& pr = probes[n];
     std::optional<connectivity::CellHit> hit;
     std::size_t block = 0;
+    auto usable = [&](const connectivity::CellHit& h, std::size_t b) {
+      if (!roles) return true;
+      for (int c = 0; c < kCorners; ++c) {
+        const IJK p = connectivity::cell_corner(h.cell, c);
+        if ((*roles)[mesh.node(static_cast<int>(b), p.i, p.j, p.k)] == NodeRole::Hole) return false;
+      }
+      return true;
+    };
     for (; block < blocks.size() && !hit; ++block) {
       if (D == 2) pr.point.z() = blocks[block].z()[0];
       hit = locators[block]->locate(pr.point);
+      if (hit && !usable(*hit, block)) hit.reset();
     }
     if (!hit) {
       char at[96];
       if (D == 2) std::snprintf(at, sizeof at, "(%g, %g)", pr.point.x(), pr.point.y());
       else std::snprintf(at, sizeof at, "(%g, %g, %g)", pr.point.x(), pr.point.y(), pr.point.z());
-      throw InputError(where + ": probes[" + std::to_string(n) + "] '" + pr.name + "' at " + at + " lies outside the grid; move it inside");
+      throw InputError(where + ": probes[" + std::to_string(n) + "] '" + pr.name + "' at " + at + " lies outside the grid" + (roles ? " (or only in holes of the overset grids)" : "") + "; move it inside");
     }
     --block;
     const connectivity::CellWeights w = connectivity::trilinear_weights(hit->xi, D == 2);

@@ -9,6 +9,7 @@
 
 #include "shared/structured_block.hpp"
 #include "solver/mesh/dual_mesh.hpp"
+#include "solver/overset/overset_nodes.hpp"
 #include "suggar_like/trilinear_cell.hpp"
 
 namespace towtank {
@@ -22,8 +23,10 @@ template <int D>
 class PointProbes {
  public:
   // InputError naming the probe when its point lies outside every block. A point in several
-  // blocks (on an interface) is taken from the first. 2D: the probes' z is ignored.
-  PointProbes(const std::vector<StructuredBlock>& blocks, const DualMesh<D>& mesh, std::vector<ProbePoint> probes, const std::string& where);
+  // blocks (on an interface, or overlapping grids) is taken from the first whose cell there has
+  // no hole corner (`roles`: the overset node roles, if any). 2D: the probes' z is ignored.
+  PointProbes(const std::vector<StructuredBlock>& blocks, const DualMesh<D>& mesh, std::vector<ProbePoint> probes, const std::string& where,
+              const std::vector<NodeRole>* roles = nullptr);
   void write_header(std::ostream& out) const;
   // `fields`: the velocity components, then p.
   void write_row(std::ostream& out, long step, double time, const std::vector<const std::vector<double>*>& fields) const;
