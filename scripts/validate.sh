@@ -5,6 +5,8 @@
 #   scripts/validate.sh cavity        lid-driven cavity, Re 100, 400, 1000 on 129 x 129 vs Ghia et al. (1982)
 #   scripts/validate.sh dfg_2d1       DFG 2D-1 (Re 20, steady) on three five-block grids vs Schaefer & Turek (1996)
 #   scripts/validate.sh dfg_2d2       DFG 2D-2 (Re 100, periodic) on three five-block grids
+#   scripts/validate.sh cylinder_overset   DFG 2D-1 on three overset grids (an O-grid on a Cartesian
+#                                     channel grid), against the benchmark and the five-block grids
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
 #                                     far field at 20 D as their domain (RADIUS=50: at 50 D)
 #   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding), far field at 50 D (RADIUS=25: 25 D)
@@ -137,6 +139,66 @@ plot '< for g in 1 2 3; do awk -v g=\$g "\\\$1 == \"c_D\" {print g, \\\$3}" $out
 unset multiplot
 GP
   echo "plot: $out/dfg_2d1.png"
+}
+
+# DFG 2D-1 on overset grids: cases/cylinder_overset's assembly with its two `generate:` lines
+# (the cylinder's O-grid, the channel) replaced by each level's (refinement ratio 2), into
+# OUT/g1, g2, g3, with the five-block grids' time steps.
+cylinder_overset() {
+  local out=validation/cylinder_overset src=cases/cylinder_overset steps=(0.05 0.05 0.0125)
+  local ogrid=("ni: 15, nj: 65, nk: 1, wall_spacing: 0.02" "ni: 29, nj: 129, nk: 1, wall_spacing: 0.01" "ni: 57, nj: 257, nk: 1, wall_spacing: 0.005")
+  local channel=("ni: 91, nj: 34, nk: 1, x_spacing_start: 0.11" "ni: 181, nj: 67, nk: 1, x_spacing_start: 0.055" "ni: 361, nj: 133, nk: 1, x_spacing_start: 0.0275")
+  for g in 1 2 3; do
+    mkdir -p "$out/g$g"
+    sed -e "/kind: cylinder_ogrid/s|ni: .*, wall_spacing: [0-9.]*|${ogrid[$((g - 1))]}|" \
+        -e "/kind: box/s|ni: .*, x_spacing_start: [0-9.]*|${channel[$((g - 1))]}|" "$src/assembly.yaml" >"$out/g$g/assembly.yaml"
+    sed "s|^  step: .*|  step: ${steps[$((g - 1))]}|" "$src/case.yaml" >"$out/g$g/case.yaml"
+    echo "== cylinder_overset grid $g: $(grep -c 'generate' "$out/g$g/assembly.yaml") grids; $(grep -o 'ni: [0-9]*, nj: [0-9]*' "$out/g$g/assembly.yaml" | tr '\n' ' ')"
+    [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/g$g/case.yaml" --output "$out/g$g" | grep -E "steady|step .* t |overset|connectivity:" | tail -n 4
+    /usr/bin/python3 scripts/cylinder_figures.py steady "$out/g$g" --rear 2.5 >"$out/g$g/figures.txt"
+  done
+  {
+    echo "# DFG 2D-1 on overset grids, Re = 20; grids g1 g2 g3 (the O-grid 65, 129, 257 around); then order, extrapolated value, GCI of the fine grid"
+    echo "# benchmark units: Delta p = rho U_mean^2 (0.04) x ours, L_a = D (0.1) x ours"
+    converge "$out" c_D
+    converge "$out" c_L
+    converge "$out" delta_p 0.04
+    converge "$out" recirculation_length 0.1
+  } | tee "$out/summary.txt"
+  local cd dp la
+  cd=$(figure "$out/g3/figures.txt" c_D)
+  dp=$(awk '$1 == "delta_p" {printf "%.5f", $3 * 0.04}' "$out/g3/figures.txt")
+  la=$(awk '$1 == "recirculation_length" {printf "%.5f", $3 * 0.1}' "$out/g3/figures.txt")
+  versus c_D "$cd" 5.57953523384 0.5 | tee -a "$out/summary.txt"
+  awk -v dp="$dp" -v la="$la" 'BEGIN {
+    printf "fine grid: Delta p %.4f (interval 0.1172-0.1176) %s\n", dp, (dp >= 0.1172 && dp <= 0.1176) ? "PASS" : "MISS"
+    printf "fine grid: L_a %.4f (interval 0.0842-0.0852) %s\n", la, (la >= 0.0842 && la <= 0.0852) ? "PASS" : "MISS"
+  }' | tee -a "$out/summary.txt"
+  # Against the five-block grids of the same level (scripts/validate.sh dfg_2d1), where they were run.
+  for g in 1 2 3; do
+    local mb=validation/dfg_2d1/g$g/figures.txt
+    [ -f "$mb" ] || continue
+    versus "c_D grid $g against the five-block grid's" "$(figure "$out/g$g/figures.txt" c_D)" "$(figure "$mb" c_D)" 1 | sed 's/^fine grid: //' | tee -a "$out/summary.txt"
+  done
+  gnuplot <<GP
+set terminal pngcairo size 1100,450
+set output '$out/cylinder_overset.png'
+set datafile separator ','
+set multiplot layout 1,2 title 'DFG 2D-1 (Re = 20) on overset grids (an O-grid on a Cartesian channel grid): towtank on three grids'
+set grid
+set xlabel 'x / D'; set ylabel 'u / U_{mean} on the wake centreline'
+set xrange [2.5:5]
+plot for [g=1:3] '$out/g'.g.'/samples/wake_centreline.csv' using 1:3 with lines lw 2 title 'grid '.g, 0 with lines lc rgb 'black' notitle
+set xrange [*:*]
+set datafile separator whitespace
+set xlabel 'grid (points around the cylinder)'; set ylabel 'c_D'; set yrange [5.54:5.62]
+set xtics ('65' 1, '129' 2, '257' 3)
+plot '< for g in 1 2 3; do awk -v g=\$g "\\\$1 == \"c_D\" {print g, \\\$3}" $out/g\$g/figures.txt; done' using 1:2 with linespoints lw 2 pt 7 title 'overset', \
+     '< for g in 1 2 3; do [ -f validation/dfg_2d1/g\$g/figures.txt ] && awk -v g=\$g "\\\$1 == \"c_D\" {print g, \\\$3}" validation/dfg_2d1/g\$g/figures.txt; done' using 1:2 with linespoints lw 2 pt 5 title 'five blocks', \
+     5.57953523384 with lines dt 2 lw 2 title 'reference 5.5795', 5.57953523384 * 1.005 with lines dt 3 lc rgb 'gray' title '+-0.5 %', 5.57953523384 * 0.995 with lines dt 3 lc rgb 'gray' notitle
+unset multiplot
+GP
+  echo "plot: $out/cylinder_overset.png"
 }
 
 # The three O-grids of the unbounded cylinder (65, 129, 257 points around, first wall cell 0.02,
@@ -335,6 +397,7 @@ mms2d() { orders_test mms2d "[mms2d]"; }
 case "$name" in
   cavity) cavity ;;
   dfg_2d1) dfg_2d1 ;;
+  cylinder_overset) cylinder_overset ;;
   dfg_2d2) dfg_2d2 ;;
   cylinder) cylinder ;;
   cylinder_shedding) cylinder_shedding ;;
@@ -342,5 +405,5 @@ case "$name" in
   sphere) sphere ;;
   mms3d) mms3d ;;
   mms2d) mms2d ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
 esac
