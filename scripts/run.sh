@@ -3,6 +3,8 @@
 #   scripts/run.sh                          the default case (cases/sphere_grids)
 #   scripts/run.sh cases/<name>             another case folder: its case.yaml, or its assembly.yaml
 #   scripts/run.sh path/to/case.yaml
+# A flow case on overset grids (cases/cylinder_overset: `overset:` in its case.yaml) runs as the
+# two processes: `suggar_like serve` on its assembly and `towtank run --connectivity daemon`.
 # A case.yaml run builds the case's grids, checks every cell, and writes them as Plot3D and as
 # VTK for ParaView into the case's output folder, with a log and a table of where the time went.
 # An assembly folder (assembly.yaml, an overset grid assembly) is run as the two processes of the
@@ -43,4 +45,28 @@ if [ ! -f "$case_file" ]; then
   exit 2
 fi
 scripts/setup.sh >/dev/null
+# A flow case on overset grids (an `overset:` section naming its assembly file): the daemon on the
+# assembly and `towtank run` through it. Extra arguments go to towtank run.
+assembly=$(sed -n -e '/^overset:/,/^[^ #]/s/^  assembly: *\([^ #,}]*\).*/\1/p' -e 's/^overset: *{.*assembly: *\([^ ,}]*\).*/\1/p' "$case_file")
+if [ -n "$assembly" ]; then
+  case_dir=$(dirname "$case_file")
+  [ "${assembly#/}" != "$assembly" ] || assembly="$case_dir/$assembly"
+  out="$case_dir/output"
+  run_dir="$out/run"
+  mkdir -p "$run_dir"
+  "$BUILD_DIR/suggar_like/suggar_like" serve "$assembly" --run-dir "$run_dir" --log "$run_dir/suggar_like.log" \
+    >"$run_dir/suggar_like.out" 2>&1 &
+  daemon=$!
+  "$BUILD_DIR/solver/towtank" run "$case_file" --output "$out" --connectivity daemon --run-dir "$run_dir" "${@:2}" &
+  solver=$!
+  trap 'echo "run.sh: stopping both processes"; kill -INT $solver $daemon 2>/dev/null' INT TERM
+  solver_status=0
+  wait $solver || solver_status=$?
+  daemon_status=0
+  wait $daemon || daemon_status=$?
+  echo "run.sh: towtank exited $solver_status, suggar_like $daemon_status; results in $out (fields.pvd for ParaView, forces.csv), the daemon's log in $run_dir"
+  [ "$solver_status" -ne 0 ] && exit "$solver_status"
+  [ "$daemon_status" -ne 0 ] && exit "$daemon_status"
+  exit 0
+fi
 "$BUILD_DIR/solver/towtank" prepare "$case_file" "${@:2}"

@@ -270,7 +270,7 @@ std::string forces_row(long n, double time, const WallForce<D>& f, double force_
     values.insert(values.end(), m.data(), m.data() + 3);
     for (int k = 0; k < 3; ++k) values.push_back(m[k] / moment_scale);
   }
-  char text[40];
+  char text[64];
   std::snprintf(text, sizeof text, "%ld,%.17g", n, time);
   std::string row = text;
   for (double v : values) std::snprintf(text, sizeof text, ",%.10e", v), row += text;
