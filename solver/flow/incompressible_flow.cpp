@@ -218,6 +218,18 @@ void IncompressibleFlow<D>::build_momentum_pattern() {
         momentum_donor_entry_[e] = momentum_matrix_.find(k - lo, static_cast<long>(overset_.donors[e].first));
 }
 
+// The pressures a continuity row takes for node m's: p_m itself, or where m is a receptor its
+// donors', sum_d w_d p_d (its row p_r - sum_d w_d p_d = 0 substituted). The field rows then couple
+// the grids directly, which BoomerAMG handles far better than the chain field -> receptor ->
+// donor (DFG 2D-1 overset, 129 around: 32 iterations per solve with the chain). One level: a
+// donor that is itself a receptor stays (its own row holds it), and the halo reaches it.
+template <int D>
+std::vector<std::pair<std::size_t, double>> IncompressibleFlow<D>::pressure_columns(std::size_t m) const {
+  const std::size_t r = receptor_index_[m];
+  if (r == SparseMatrix::npos || pressure_fixed_[m]) return {{m, 1.0}};
+  return {overset_.donors.begin() + static_cast<long>(overset_.donor_start[r]), overset_.donors.begin() + static_cast<long>(overset_.donor_start[r + 1])};
+}
+
 // The Rhie-Chow flux's terms (the coefficients in the comment of correct_pressure) with their
 // geometric parts, and the pressure rows' pattern with each term's entry in them.
 template <int D>
@@ -275,10 +287,11 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
     } else
       for (std::size_t i : faces_of[k - lo])
         for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t)
-          if (!pressure_fixed_[terms_[t].node]) pressure_matrix_.add(static_cast<long>(terms_[t].node), 0.0);
+          for (const auto& [col, w] : pressure_columns(terms_[t].node))
+            if (!pressure_fixed_[col]) pressure_matrix_.add(static_cast<long>(col), 0.0);
     pressure_matrix_.end_row();
   }
-  term_entry_.assign(2 * terms_.size(), SparseMatrix::npos);
+  term_entries_.clear();
   fixed_terms_.clear();
   for (std::size_t i = 0; i < local_faces_.size(); ++i) {
     const auto& face = faces[local_faces_[i]];
@@ -286,8 +299,11 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
       for (int side = 0; side < 2; ++side) {
         const std::size_t row = side == 0 ? face.a : face.b;
         if (!part_->owns(row) || pressure_fixed_[row] || !field(row)) continue;
-        if (pressure_fixed_[terms_[t].node]) fixed_terms_.push_back({row, t, side == 0 ? -1.0 : 1.0});  // known values go to the right
-        else term_entry_[2 * t + static_cast<std::size_t>(side)] = pressure_matrix_.find(row - lo, static_cast<long>(terms_[t].node));
+        const double sign = side == 0 ? -1.0 : 1.0;
+        for (const auto& [col, w] : pressure_columns(terms_[t].node)) {
+          if (pressure_fixed_[col]) fixed_terms_.push_back({row, t, col, sign * w});  // known values go to the right
+          else term_entries_.push_back({t, pressure_matrix_.find(row - lo, static_cast<long>(col)), sign * w});
+        }
       }
   }
   receptor_entry_.assign(overset_.donors.size(), SparseMatrix::npos);
@@ -384,10 +400,9 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
         const FaceTerm& term = terms_[t];
         const double c = df * term.a + (term.end == SparseMatrix::npos ? 0.0 : d_[term.end] * term.b);
         term_value_[t] = c;
-        if (term_entry_[2 * t] != SparseMatrix::npos) value[term_entry_[2 * t]] -= c;
-        if (term_entry_[2 * t + 1] != SparseMatrix::npos) value[term_entry_[2 * t + 1]] += c;
       }
     }
+    for (const TermEntry& te : term_entries_) value[te.entry] += te.weight * term_value_[te.term];
   }
   // Row k: -sum_f sign sum_t c_t p_t = sum_f sign predicted_f + sum_b F_b (sign +1 out of k).
   std::vector<double> rhs(n, 0.0);
@@ -417,7 +432,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
       if (pressure_fixed_[donor]) rhs[k] += receptor_scale_[r] * w * p_[donor];
     }
   }
-  for (const FixedTerm& ft : fixed_terms_) rhs[ft.row] -= ft.sign * term_value_[ft.term] * p_[terms_[ft.term].node];
+  for (const FixedTerm& ft : fixed_terms_) rhs[ft.row] -= ft.weight * term_value_[ft.term] * p_[ft.node];
   std::vector<double> p_own = owned_part(p_);
   LinearSolveReport r = solve(pressure_solver_, a, owned_part(rhs), p_own, first, "pressure");
   set_owned_part(p_, p_own);

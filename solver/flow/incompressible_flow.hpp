@@ -254,6 +254,7 @@ class IncompressibleFlow {
   // The matrices' patterns never change: they are built once, and each step refills their values.
   void build_momentum_pattern();
   void build_pressure_pattern();
+  std::vector<std::pair<std::size_t, double>> pressure_columns(std::size_t m) const;
   void find_cut_faces();
   SparseMatrix momentum_matrix_;
   std::vector<std::size_t> momentum_diagonal_;  // entry of each owned row's diagonal
@@ -268,10 +269,14 @@ class IncompressibleFlow {
   std::vector<std::size_t> term_start_;  // per local face
   std::vector<FaceTerm> terms_;
   std::vector<double> term_value_;                // c_t of this step
-  std::vector<std::size_t> term_entry_;           // per term: its entry in row a, then in row b (npos: none)
-  struct FixedTerm {
-    std::size_t row, term;
-    double sign;
+  struct TermEntry {  // a term's part in a continuity row: value[entry] += weight c_t
+    std::size_t term, entry;
+    double weight;  // -1 in row a, +1 in row b, times a donor's weight where a receptor's pressure was substituted
+  };
+  std::vector<TermEntry> term_entries_;
+  struct FixedTerm {  // a term's part on a fixed pressure: rhs[row] -= weight c_t p[node]
+    std::size_t row, term, node;
+    double weight;
   };
   std::vector<FixedTerm> fixed_terms_;            // terms on fixed pressures: to the right-hand side
   std::vector<double> receptor_scale_;            // per receptor: its pressure row's scale (correct_pressure)
