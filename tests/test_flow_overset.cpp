@@ -320,8 +320,8 @@ TEST_CASE("Couette flow across a static overlap is exact", "[overset]") {
 // receptors is O(h^2) low, an O(1) viscous drag per unit volume on the fringe's field nodes. Its
 // largest error is 0.031 -> 0.018 (of a drop of 2.4) from 11 to 21 points across, velocity
 // 0.0065 -> 0.0022. Quadratic donors (the default) take these to 0.0051 -> 0.0015 and
-// 0.0016 -> 0.0007; what remains converges at first order in velocity (L2 order 1.0). The bounds
-// guard these figures.
+// 0.0017 -> 0.0008; what remains converges at about first order in velocity (L2 order 0.95). The
+// bounds guard these figures.
 TEST_CASE("Poiseuille flow across a static overlap: quadratic donors against bilinear ones", "[overset][mms]") {
   const Errors coarse = overset_poiseuille_errors(11), fine = overset_poiseuille_errors(21);
   const Errors linear = overset_poiseuille_errors(21, DonorOrder::Linear);

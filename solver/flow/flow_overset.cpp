@@ -20,19 +20,23 @@ void IncompressibleFlow<D>::set_overset(OversetNodes nodes) {
   setup_equations();
 }
 
-// f_r = sum_d w_d f_d at the owned receptors, in order (a receptor may be another's donor), then
-// the halo exchanged.
+// f_r = sum_d w_d f_d at the owned receptors, all from the values before (a receptor may be
+// another's donor: filled in order, the result would depend on the order and so on the number of
+// MPI ranks), then the halo exchanged. Chains of receptors settle over the correctors; the
+// momentum and pressure solves hold every receptor row exactly.
 template <int D>
 void IncompressibleFlow<D>::interpolate_receptors(Components& f) const {
   if (overset_.receptors.empty()) return;
-  for (std::size_t r = 0; r < overset_.receptors.size(); ++r) {
-    const std::size_t k = overset_.receptors[r];
-    if (!part_->owns(k)) continue;
-    for (std::size_t c = 0; c < D; ++c) {
+  std::vector<double> value(overset_.receptors.size());
+  for (std::size_t c = 0; c < D; ++c) {
+    for (std::size_t r = 0; r < overset_.receptors.size(); ++r) {
+      if (!part_->owns(overset_.receptors[r])) continue;
       double sum = 0;
       for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) sum += overset_.donors[e].second * f[c][overset_.donors[e].first];
-      f[c][k] = sum;
+      value[r] = sum;
     }
+    for (std::size_t r = 0; r < overset_.receptors.size(); ++r)
+      if (part_->owns(overset_.receptors[r])) f[c][overset_.receptors[r]] = value[r];
   }
   exchange(f);
 }

@@ -222,7 +222,7 @@ void IncompressibleFlow<D>::build_momentum_pattern() {
 // donors', sum_d w_d p_d (its row p_r - sum_d w_d p_d = 0 substituted). The field rows then couple
 // the grids directly, which BoomerAMG handles far better than the chain field -> receptor ->
 // donor (DFG 2D-1 overset, 129 around: 32 iterations per solve with the chain). One level: a
-// donor that is itself a receptor stays (its own row holds it), and the halo reaches it.
+// donor that is itself a receptor stays a column (its own row holds it), and the halo reaches it.
 template <int D>
 std::vector<std::pair<std::size_t, double>> IncompressibleFlow<D>::pressure_columns(std::size_t m) const {
   const std::size_t r = receptor_index_[m];
@@ -349,7 +349,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
     }
   }
   exchange(h);
-  interpolate_receptors(h);  // h_r = sum_d w_d h_d (a receptor donor's h is its velocity: lagged)
+  interpolate_receptors(h);  // h_r = sum_d w_d h_d
   if (first) part_->exchange({&d_});
   // F_f = predicted_f + sum_t c_t p_t (build_pressure_pattern).
   std::vector<double> predicted(faces.size(), 0.0);

@@ -59,6 +59,23 @@ run "$towtank" run "$dir/case.yaml" --output "$dir/replay" --connectivity replay
 check "from the replay: exit 0" rc 0
 check "from the replay: the same forces, byte for byte" cmp "$dir/inprocess/forces.csv" "$dir/replay/forces.csv"
 
+# Two MPI ranks: the same forces as one rank (to 1e-9 of their size, with tight linear solves);
+# the halo reaches the receptors' donors and the donors' gradients.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
+sed 's/solver: {progress_every: 10, vtk_every: 10}/solver: {progress_every: 10, momentum_tolerance: 1.0e-12, pressure_tolerance: 1.0e-12}/' "$dir/case.yaml" >"$dir/tight.yaml"
+run "$towtank" run "$dir/tight.yaml" --output "$dir/one_rank"
+check "tight tolerances, one rank: exit 0" rc 0
+run mpirun -np 2 --oversubscribe "$towtank" run "$dir/tight.yaml" --output "$dir/two_ranks"
+check "two ranks: exit 0" rc 0
+check "two ranks: the nodes are split" says "MPI: 2 ranks"
+same_forces() {  # the last rows' columns 3-6 agree to 1e-9 of the force's size
+  paste -d, <(tail -n 1 "$1") <(tail -n 1 "$2") | awk -F, '{
+    n = NF / 2; size = sqrt($3 * $3 + $4 * $4) + sqrt($5 * $5 + $6 * $6); worst = 0
+    for (k = 3; k <= 6; ++k) { d = $k - $(k + n); if (d < 0) d = -d; if (d > worst) worst = d }
+    printf "largest difference %.3g of %.6g\n", worst, size > "/dev/stderr"; exit !(worst <= 1e-9 * size) }'
+}
+check "two ranks: the same forces as one rank" same_forces "$dir/one_rank/forces.csv" "$dir/two_ranks/forces.csv"
+
 # No daemon: the run gives up after overset.timeout and says how to start one.
 sed 's/timeout: 20/timeout: 2/' "$dir/case.yaml" >"$dir/no_daemon.yaml"
 run timeout 60 "$towtank" run "$dir/no_daemon.yaml" --output "$dir/none" --connectivity daemon
