@@ -17,27 +17,35 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
 case_arg=${1:-cases/sphere_grids}
+
+# with_daemon ASSEMBLY RUN_DIR WHERE SOLVER_COMMAND...: the connectivity daemon on the assembly
+# and the solver command beside it; Ctrl-C stops both; exits with the solver's status, or the
+# daemon's if only it failed, after saying WHERE the results are.
+with_daemon() {
+  local assembly=$1 run_dir=$2 where=$3
+  shift 3
+  "$BUILD_DIR/suggar_like/suggar_like" serve "$assembly" --run-dir "$run_dir" --log "$run_dir/suggar_like.log" \
+    >"$run_dir/suggar_like.out" 2>&1 &
+  local daemon=$!
+  "$@" > >(tee "$run_dir/towtank.log") 2>&1 &
+  local solver=$!
+  trap "echo 'run.sh: stopping both processes'; kill -INT $solver $daemon 2>/dev/null" INT TERM
+  local solver_status=0 daemon_status=0
+  wait $solver || solver_status=$?
+  wait $daemon || daemon_status=$?
+  echo "run.sh: towtank exited $solver_status, suggar_like $daemon_status; $where"
+  [ "$solver_status" -ne 0 ] && exit "$solver_status"
+  [ "$daemon_status" -ne 0 ] && exit "$daemon_status"
+  exit 0
+}
 if [ -d "$case_arg" ] && [ ! -f "$case_arg/case.yaml" ] && [ -f "$case_arg/assembly.yaml" ]; then
   scripts/setup.sh >/dev/null
   assembly="$case_arg/assembly.yaml"
   out="$case_arg/output"
   run_dir="$out/run"
   mkdir -p "$run_dir"
-  "$BUILD_DIR/suggar_like/suggar_like" serve "$assembly" --run-dir "$run_dir" --log "$run_dir/suggar_like.log" \
-    >"$run_dir/suggar_like.out" 2>&1 &
-  daemon=$!
-  "$BUILD_DIR/solver/towtank" drive "$assembly" --run-dir "$run_dir" --checksums "$out/dci_checksums.csv" "${@:2}" \
-    > >(tee "$run_dir/towtank.log") 2>&1 &
-  solver=$!
-  trap 'echo "run.sh: stopping both processes"; kill -INT $solver $daemon 2>/dev/null' INT TERM
-  solver_status=0
-  wait $solver || solver_status=$?
-  daemon_status=0
-  wait $daemon || daemon_status=$?
-  echo "run.sh: towtank exited $solver_status, suggar_like $daemon_status; logs in $run_dir, DCI checksums in $out/dci_checksums.csv"
-  [ "$solver_status" -ne 0 ] && exit "$solver_status"
-  [ "$daemon_status" -ne 0 ] && exit "$daemon_status"
-  exit 0
+  with_daemon "$assembly" "$run_dir" "logs in $run_dir, DCI checksums in $out/dci_checksums.csv" \
+    "$BUILD_DIR/solver/towtank" drive "$assembly" --run-dir "$run_dir" --checksums "$out/dci_checksums.csv" "${@:2}"
 fi
 if [ -d "$case_arg" ]; then case_file="$case_arg/case.yaml"; else case_file="$case_arg"; fi
 if [ ! -f "$case_file" ]; then
@@ -54,19 +62,7 @@ if [ -n "$assembly" ]; then
   out="$case_dir/output"
   run_dir="$out/run"
   mkdir -p "$run_dir"
-  "$BUILD_DIR/suggar_like/suggar_like" serve "$assembly" --run-dir "$run_dir" --log "$run_dir/suggar_like.log" \
-    >"$run_dir/suggar_like.out" 2>&1 &
-  daemon=$!
-  "$BUILD_DIR/solver/towtank" run "$case_file" --output "$out" --connectivity daemon --run-dir "$run_dir" "${@:2}" &
-  solver=$!
-  trap 'echo "run.sh: stopping both processes"; kill -INT $solver $daemon 2>/dev/null' INT TERM
-  solver_status=0
-  wait $solver || solver_status=$?
-  daemon_status=0
-  wait $daemon || daemon_status=$?
-  echo "run.sh: towtank exited $solver_status, suggar_like $daemon_status; results in $out (fields.pvd for ParaView, forces.csv), the daemon's log in $run_dir"
-  [ "$solver_status" -ne 0 ] && exit "$solver_status"
-  [ "$daemon_status" -ne 0 ] && exit "$daemon_status"
-  exit 0
+  with_daemon "$assembly" "$run_dir" "results in $out (fields.pvd for ParaView, forces.csv), the daemon's log in $run_dir" \
+    "$BUILD_DIR/solver/towtank" run "$case_file" --output "$out" --connectivity daemon --run-dir "$run_dir" "${@:2}"
 fi
 "$BUILD_DIR/solver/towtank" prepare "$case_file" "${@:2}"

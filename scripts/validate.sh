@@ -95,17 +95,12 @@ converge() {
   echo "$key: ${v[*]} $(/usr/bin/python3 scripts/cylinder_figures.py convergence "${v[@]}" | tr '\n' ' ')"
 }
 
-dfg_2d1() {
-  local out=validation/dfg_2d1
-  # Pseudo-time steps with the viscous CFL nu dt / h_wall^2 at 25 on the finest grid (at 100 a
-  # spurious near-wall mode keeps the rear stagnation point from settling: docs/flow-solver.md).
-  STEPS="0.05 0.05 0.0125" three_grids cases/dfg_2d1/case.yaml "$out" \
-    "kind: dfg_channel, quarter: 16, radial: 13, wall_spacing: 0.02, wake: 49" \
-    "kind: dfg_channel, quarter: 32, radial: 25, wall_spacing: 0.01, wake: 97" \
-    "kind: dfg_channel, quarter: 64, radial: 49, wall_spacing: 0.005, wake: 193"
-  for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py steady "$out/g$g" --rear 2.5 >"$out/g$g/figures.txt"; done
+# The DFG 2D-1 figures of OUT/g1..g3 (figures.txt of each): order, extrapolation and GCI of each,
+# then the fine grid against the benchmark's value and intervals, into OUT/summary.txt.
+dfg_2d1_summary() {
+  local out=$1 title=$2
   {
-    echo "# DFG 2D-1, Re = 20; grids g1 g2 g3 (quarter 16, 32, 64); then order, extrapolated value, GCI of the fine grid"
+    echo "# $title; then order, extrapolated value, GCI of the fine grid"
     echo "# benchmark units: Delta p = rho U_mean^2 (0.04) x ours, L_a = D (0.1) x ours"
     converge "$out" c_D
     converge "$out" c_L
@@ -121,6 +116,18 @@ dfg_2d1() {
     printf "fine grid: Delta p %.4f (interval 0.1172-0.1176) %s\n", dp, (dp >= 0.1172 && dp <= 0.1176) ? "PASS" : "MISS"
     printf "fine grid: L_a %.4f (interval 0.0842-0.0852) %s\n", la, (la >= 0.0842 && la <= 0.0852) ? "PASS" : "MISS"
   }' | tee -a "$out/summary.txt"
+}
+
+dfg_2d1() {
+  local out=validation/dfg_2d1
+  # Pseudo-time steps with the viscous CFL nu dt / h_wall^2 at 25 on the finest grid (at 100 a
+  # spurious near-wall mode keeps the rear stagnation point from settling: docs/flow-solver.md).
+  STEPS="0.05 0.05 0.0125" three_grids cases/dfg_2d1/case.yaml "$out" \
+    "kind: dfg_channel, quarter: 16, radial: 13, wall_spacing: 0.02, wake: 49" \
+    "kind: dfg_channel, quarter: 32, radial: 25, wall_spacing: 0.01, wake: 97" \
+    "kind: dfg_channel, quarter: 64, radial: 49, wall_spacing: 0.005, wake: 193"
+  for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py steady "$out/g$g" --rear 2.5 >"$out/g$g/figures.txt"; done
+  dfg_2d1_summary "$out" "DFG 2D-1, Re = 20; grids g1 g2 g3 (quarter 16, 32, 64)"
   gnuplot <<GP
 set terminal pngcairo size 1100,450
 set output '$out/dfg_2d1.png'
@@ -157,23 +164,7 @@ cylinder_overset() {
     [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/g$g/case.yaml" --output "$out/g$g" | grep -E "steady|step .* t |overset|connectivity:" | tail -n 4
     /usr/bin/python3 scripts/cylinder_figures.py steady "$out/g$g" --rear 2.5 >"$out/g$g/figures.txt"
   done
-  {
-    echo "# DFG 2D-1 on overset grids, Re = 20; grids g1 g2 g3 (the O-grid 65, 129, 257 around); then order, extrapolated value, GCI of the fine grid"
-    echo "# benchmark units: Delta p = rho U_mean^2 (0.04) x ours, L_a = D (0.1) x ours"
-    converge "$out" c_D
-    converge "$out" c_L
-    converge "$out" delta_p 0.04
-    converge "$out" recirculation_length 0.1
-  } | tee "$out/summary.txt"
-  local cd dp la
-  cd=$(figure "$out/g3/figures.txt" c_D)
-  dp=$(awk '$1 == "delta_p" {printf "%.5f", $3 * 0.04}' "$out/g3/figures.txt")
-  la=$(awk '$1 == "recirculation_length" {printf "%.5f", $3 * 0.1}' "$out/g3/figures.txt")
-  versus c_D "$cd" 5.57953523384 0.5 | tee -a "$out/summary.txt"
-  awk -v dp="$dp" -v la="$la" 'BEGIN {
-    printf "fine grid: Delta p %.4f (interval 0.1172-0.1176) %s\n", dp, (dp >= 0.1172 && dp <= 0.1176) ? "PASS" : "MISS"
-    printf "fine grid: L_a %.4f (interval 0.0842-0.0852) %s\n", la, (la >= 0.0842 && la <= 0.0852) ? "PASS" : "MISS"
-  }' | tee -a "$out/summary.txt"
+  dfg_2d1_summary "$out" "DFG 2D-1 on overset grids, Re = 20; grids g1 g2 g3 (the O-grid 65, 129, 257 around)"
   # Against the five-block grids of the same level (scripts/validate.sh dfg_2d1), where they were run.
   for g in 1 2 3; do
     local mb=validation/dfg_2d1/g$g/figures.txt
