@@ -236,8 +236,8 @@ Errors overset_manufactured_errors(int n) {
 // A closed domain on overset grids: its continuity rows do not sum to zero (fluxes into receptors
 // cross no other field cell), so the remainder is spread as a uniform source
 // (balance_closed_overset). With quadratic donors the manufactured solution converges at second
-// order, 25 -> 49: velocity max 2.12, L2 2.02, pressure max 1.86, L2 1.97 (fine errors 0.00027,
-// 0.0011). With bilinear donors it did not (pressure max 0.0072 -> 0.0042: known defect 6).
+// order, 25 -> 49: velocity max 2.13, L2 2.01, pressure max 1.95, L2 1.98 (fine errors 0.00026,
+// 0.00098). With bilinear donors it did not (pressure max 0.0072 -> 0.0042: known defect 6).
 // About five minutes: not in CI (scripts/validate.sh does not run it either; unit_tests "[overset_mms]").
 TEST_CASE("a manufactured solution in a closed domain across a static overlap", "[.][overset_mms]") {
   const Errors coarse = overset_manufactured_errors(25), fine = overset_manufactured_errors(49);
@@ -342,8 +342,8 @@ TEST_CASE("Poiseuille flow across a static overlap: quadratic donors against bil
 // PISO correctors do not settle: a mode at the outlet's corners keeps |dv/dt| about 1e-4 (before
 // the receptors joined the momentum solve, a mode in the fringe kept it at 0.02). Three
 // correctors settle in 73 steps; so do two at half the time step (141 steps). The errors go on
-// converging: velocity max 0.00071 -> 0.00025, pressure max 0.0015 -> 0.00052 (orders 1.5).
-// Minutes: not in CI.
+// converging: velocity max 0.00076 -> 0.00026, pressure max 0.0015 -> 0.00054 (orders 1.54 and
+// 1.45 when last run). Minutes: not in CI.
 TEST_CASE("Poiseuille flow across a static overlap, 21 -> 41, three correctors", "[.][overset_fine]") {
   const Errors coarse = overset_poiseuille_errors(21, DonorOrder::Quadratic, 0.05, 3), fine = overset_poiseuille_errors(41, DonorOrder::Quadratic, 0.05, 3);
   const auto [v_max, v_l2, p_max, p_l2] = orders(coarse, fine);
