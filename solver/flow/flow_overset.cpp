@@ -1,7 +1,8 @@
 // The flow solver on overset grids: the connectivity's node roles (set_overset), the receptors'
 // interpolation, and the pressure level of a closed overset domain (docs/flow-solver.md,
 // "Overset grids"). The receptors' rows of the pressure matrix and their velocities in the face
-// fluxes are in incompressible_flow.cpp (build_pressure_pattern, correct_pressure).
+// fluxes are in incompressible_flow.cpp (build_pressure_pattern, correct_pressure), which takes
+// the receptors' pressures substituted (pressure_columns, here).
 #include "shared/error.hpp"
 #include "solver/flow/incompressible_flow.hpp"
 
@@ -39,6 +40,18 @@ void IncompressibleFlow<D>::interpolate_receptors(Components& f) const {
       if (part_->owns(overset_.receptors[r])) f[c][overset_.receptors[r]] = value[r];
   }
   exchange(f);
+}
+
+// The pressures a continuity row takes for node m's: p_m itself, or where m is a receptor its
+// donors', sum_d w_d p_d (its row p_r - sum_d w_d p_d = 0 substituted). The field rows then couple
+// the grids directly, which BoomerAMG handles far better than the chain field -> receptor ->
+// donor (DFG 2D-1 overset, 129 around: 32 iterations per solve with the chain). One level: a
+// donor that is itself a receptor stays a column (its own row holds it), and the halo reaches it.
+template <int D>
+std::vector<std::pair<std::size_t, double>> IncompressibleFlow<D>::pressure_columns(std::size_t m) const {
+  const std::size_t r = receptor_index_[m];
+  if (r == SparseMatrix::npos || pressure_fixed_[m]) return {{m, 1.0}};
+  return {overset_.donors.begin() + static_cast<long>(overset_.donor_start[r]), overset_.donors.begin() + static_cast<long>(overset_.donor_start[r + 1])};
 }
 
 // A closed domain's pressure is fixed at one node (its level), whose continuity is then not
@@ -86,7 +99,8 @@ int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>& pre
 #define TOWTANK_OVERSET_MEMBERS(D)                                                                              \
   template void IncompressibleFlow<D>::set_overset(OversetNodes);                                               \
   template void IncompressibleFlow<D>::interpolate_receptors(Components&) const;                                \
-  template int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>&, double, bool);
+  template int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>&, double, bool);        \
+  template std::vector<std::pair<std::size_t, double>> IncompressibleFlow<D>::pressure_columns(std::size_t) const;
 TOWTANK_OVERSET_MEMBERS(2)
 TOWTANK_OVERSET_MEMBERS(3)
 #undef TOWTANK_OVERSET_MEMBERS

@@ -218,18 +218,6 @@ void IncompressibleFlow<D>::build_momentum_pattern() {
         momentum_donor_entry_[e] = momentum_matrix_.find(k - lo, static_cast<long>(overset_.donors[e].first));
 }
 
-// The pressures a continuity row takes for node m's: p_m itself, or where m is a receptor its
-// donors', sum_d w_d p_d (its row p_r - sum_d w_d p_d = 0 substituted). The field rows then couple
-// the grids directly, which BoomerAMG handles far better than the chain field -> receptor ->
-// donor (DFG 2D-1 overset, 129 around: 32 iterations per solve with the chain). One level: a
-// donor that is itself a receptor stays a column (its own row holds it), and the halo reaches it.
-template <int D>
-std::vector<std::pair<std::size_t, double>> IncompressibleFlow<D>::pressure_columns(std::size_t m) const {
-  const std::size_t r = receptor_index_[m];
-  if (r == SparseMatrix::npos || pressure_fixed_[m]) return {{m, 1.0}};
-  return {overset_.donors.begin() + static_cast<long>(overset_.donor_start[r]), overset_.donors.begin() + static_cast<long>(overset_.donor_start[r + 1])};
-}
-
 // The Rhie-Chow flux's terms (the coefficients in the comment of correct_pressure) with their
 // geometric parts, and the pressure rows' pattern with each term's entry in them.
 template <int D>
