@@ -118,6 +118,34 @@ dfg_2d1_summary() {
   }' | tee -a "$out/summary.txt"
 }
 
+# OUT/NAME.png: the wake-centreline velocity of OUT/g1..g3, and c_D per grid against the
+# reference (XLABEL, XTICS for the grids; LABEL the series), with a second series from the
+# figures of OTHER/g1..g3 where they exist.
+dfg_2d1_plot() {
+  local out=$1 name=$2 title=$3 xlabel=$4 xtics=$5 label=$6 other=${7:-}
+  local cd_of='< for g in 1 2 3; do f=DIR/g$g/figures.txt; [ -f $f ] && awk -v g=$g "\$1 == \"c_D\" {print g, \$3}" $f; done'
+  local series="'${cd_of//DIR/$out}' using 1:2 with linespoints lw 2 pt 7 title '$label'"
+  [ -z "$other" ] || series+=", '${cd_of//DIR/$other}' using 1:2 with linespoints lw 2 pt 5 title 'five blocks'"
+  gnuplot <<GP
+set terminal pngcairo size 1100,450
+set output '$out/$name.png'
+set datafile separator ','
+set multiplot layout 1,2 title '$title'
+set grid
+set xlabel 'x / D'; set ylabel 'u / U_{mean} on the wake centreline'
+set xrange [2.5:5]
+plot for [g=1:3] '$out/g'.g.'/samples/wake_centreline.csv' using 1:3 with lines lw 2 title 'grid '.g, 0 with lines lc rgb 'black' notitle
+set xrange [*:*]
+set datafile separator whitespace
+set xlabel '$xlabel'; set ylabel 'c_D'; set yrange [5.54:5.62]
+set xtics $xtics
+plot $series, \
+     5.57953523384 with lines dt 2 lw 2 title 'reference 5.5795', 5.57953523384 * 1.005 with lines dt 3 lc rgb 'gray' title '+-0.5 %', 5.57953523384 * 0.995 with lines dt 3 lc rgb 'gray' notitle
+unset multiplot
+GP
+  echo "plot: $out/$name.png"
+}
+
 dfg_2d1() {
   local out=validation/dfg_2d1
   # Pseudo-time steps with the viscous CFL nu dt / h_wall^2 at 25 on the finest grid (at 100 a
@@ -128,24 +156,8 @@ dfg_2d1() {
     "kind: dfg_channel, quarter: 64, radial: 49, wall_spacing: 0.005, wake: 193"
   for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py steady "$out/g$g" --rear 2.5 >"$out/g$g/figures.txt"; done
   dfg_2d1_summary "$out" "DFG 2D-1, Re = 20; grids g1 g2 g3 (quarter 16, 32, 64)"
-  gnuplot <<GP
-set terminal pngcairo size 1100,450
-set output '$out/dfg_2d1.png'
-set datafile separator ','
-set multiplot layout 1,2 title 'DFG 2D-1 (Re = 20), five point-matched blocks: towtank on three grids'
-set grid
-set xlabel 'x / D'; set ylabel 'u / U_{mean} on the wake centreline'
-set xrange [2.5:5]
-plot for [g=1:3] '$out/g'.g.'/samples/wake_centreline.csv' using 1:3 with lines lw 2 title 'grid '.g, 0 with lines lc rgb 'black' notitle
-set xrange [*:*]
-set datafile separator whitespace
-set xlabel 'grid (4 q points around the cylinder)'; set ylabel 'c_D'; set yrange [5.54:5.62]
-set xtics ('q = 16' 1, 'q = 32' 2, 'q = 64' 3)
-plot '< for g in 1 2 3; do awk -v g=\$g "\\\$1 == \"c_D\" {print g, \\\$3}" $out/g\$g/figures.txt; done' using 1:2 with linespoints lw 2 pt 7 title 'towtank', \
-     5.57953523384 with lines dt 2 lw 2 title 'reference 5.5795', 5.57953523384 * 1.005 with lines dt 3 lc rgb 'gray' title '+-0.5 %', 5.57953523384 * 0.995 with lines dt 3 lc rgb 'gray' notitle
-unset multiplot
-GP
-  echo "plot: $out/dfg_2d1.png"
+  dfg_2d1_plot "$out" dfg_2d1 'DFG 2D-1 (Re = 20), five point-matched blocks: towtank on three grids' \
+    'grid (4 q points around the cylinder)' "('q = 16' 1, 'q = 32' 2, 'q = 64' 3)" towtank
 }
 
 # DFG 2D-1 on overset grids: cases/cylinder_overset's assembly with its two `generate:` lines
@@ -171,25 +183,8 @@ cylinder_overset() {
     [ -f "$mb" ] || continue
     versus "c_D grid $g against the five-block grid's" "$(figure "$out/g$g/figures.txt" c_D)" "$(figure "$mb" c_D)" 1 | sed 's/^fine grid: //' | tee -a "$out/summary.txt"
   done
-  gnuplot <<GP
-set terminal pngcairo size 1100,450
-set output '$out/cylinder_overset.png'
-set datafile separator ','
-set multiplot layout 1,2 title 'DFG 2D-1 (Re = 20) on overset grids (an O-grid on a Cartesian channel grid): towtank on three grids'
-set grid
-set xlabel 'x / D'; set ylabel 'u / U_{mean} on the wake centreline'
-set xrange [2.5:5]
-plot for [g=1:3] '$out/g'.g.'/samples/wake_centreline.csv' using 1:3 with lines lw 2 title 'grid '.g, 0 with lines lc rgb 'black' notitle
-set xrange [*:*]
-set datafile separator whitespace
-set xlabel 'grid (points around the cylinder)'; set ylabel 'c_D'; set yrange [5.54:5.62]
-set xtics ('65' 1, '129' 2, '257' 3)
-plot '< for g in 1 2 3; do awk -v g=\$g "\\\$1 == \"c_D\" {print g, \\\$3}" $out/g\$g/figures.txt; done' using 1:2 with linespoints lw 2 pt 7 title 'overset', \
-     '< for g in 1 2 3; do [ -f validation/dfg_2d1/g\$g/figures.txt ] && awk -v g=\$g "\\\$1 == \"c_D\" {print g, \\\$3}" validation/dfg_2d1/g\$g/figures.txt; done' using 1:2 with linespoints lw 2 pt 5 title 'five blocks', \
-     5.57953523384 with lines dt 2 lw 2 title 'reference 5.5795', 5.57953523384 * 1.005 with lines dt 3 lc rgb 'gray' title '+-0.5 %', 5.57953523384 * 0.995 with lines dt 3 lc rgb 'gray' notitle
-unset multiplot
-GP
-  echo "plot: $out/cylinder_overset.png"
+  dfg_2d1_plot "$out" cylinder_overset 'DFG 2D-1 (Re = 20) on overset grids (an O-grid on a Cartesian channel grid): towtank on three grids' \
+    'grid (points around the cylinder)' "('65' 1, '129' 2, '257' 3)" overset validation/dfg_2d1
 }
 
 # The three O-grids of the unbounded cylinder (65, 129, 257 points around, first wall cell 0.02,
