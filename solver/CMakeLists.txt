@@ -40,14 +40,18 @@ target_sources(towtank_solver PRIVATE
   linear/hypre_solver.cpp
   mesh/dual_mesh.cpp
   mesh/dual_mesh_gradients.cpp
+  mesh/dual_mesh_motion.cpp
+  mesh/grid_velocity.cpp
   flow/field_expression.cpp
   flow/incompressible_flow.cpp
   flow/flow_boundaries.cpp
   flow/flow_overset.cpp
+  flow/flow_motion.cpp
   flow/wall_forces.cpp
   flow/point_probes.cpp
   flow/flow_case.cpp
   overset/overset_case.cpp
+  overset/overset_motion.cpp
   cli/run_command.cpp
 )
 target_link_libraries(towtank_solver PUBLIC towtank::hypre MPI::MPI_CXX PRIVATE muparser::muparser)

@@ -110,7 +110,10 @@ void IncompressibleFlow<D>::classify_nodes() {
 template <int D>
 void IncompressibleFlow<D>::apply_velocity_conditions(std::size_t first, std::size_t last, double t) {
   for (std::size_t k = first; k < last; ++k) {
-    if (velocity_patch_[k] >= 0) set_velocity(k, patches_[static_cast<std::size_t>(velocity_patch_[k])].velocity_of(mesh_.point(k), t));
+    if (velocity_patch_[k] >= 0) {
+      const BoundaryCondition<D>& bc = patches_[static_cast<std::size_t>(velocity_patch_[k])];
+      set_velocity(k, bc.velocity_of(mesh_.point(k), t) + (bc.kind == Kind::Wall ? grid_velocity_at(k) : Vector::Zero()));  // Eq. (58)
+    }
     else if (!slip_normal_[k].isZero()) set_velocity(k, project(k, velocity_at(k)));
   }
 }
@@ -129,7 +132,7 @@ typename IncompressibleFlow<D>::Vector IncompressibleFlow<D>::boundary_gradient(
 // v(node) + grad v . offset, as the faces cut by the boundary do (correct_pressure): where an
 // inlet or outlet meets a wall the fluxes of the corner's dual cell then balance for a profile
 // that does not vary along the flow (plane Poiseuille stays exact). A wall's face takes the
-// wall's velocity (no flux through a wall).
+// wall's velocity (no flux through a wall relative to it; a moving wall's is its grid's).
 template <int D>
 void IncompressibleFlow<D>::update_boundary_fluxes(std::size_t first, std::size_t last, double t) {
   const auto& faces = mesh_.boundary_faces();
@@ -137,7 +140,7 @@ void IncompressibleFlow<D>::update_boundary_fluxes(std::size_t first, std::size_
     const auto& f = faces[e];
     const BoundaryCondition<D>& bc = patches_[static_cast<std::size_t>(f.patch)];
     if (bc.kind == Kind::Slip) flux_b_[e] = 0;
-    else if (bc.kind == Kind::Wall) flux_b_[e] = f.area.dot(bc.velocity_of(mesh_.point(f.node), t));
+    else if (bc.kind == Kind::Wall) flux_b_[e] = f.area.dot(bc.velocity_of(mesh_.point(f.node), t) + grid_velocity_at(f.node));
     else {
       Vector v = boundary_face_given(f) ? bc.velocity_of(mesh_.point(f.node), t) : velocity_at(f.node);
       for (std::size_t c = 0; c < D; ++c) v[static_cast<int>(c)] += boundary_gradient(c, f.node).dot(f.offset);

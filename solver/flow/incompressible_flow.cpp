@@ -149,7 +149,7 @@ typename IncompressibleFlow<D>::Momentum IncompressibleFlow<D>::assemble_momentu
   for (std::size_t i = 0; i < local_faces_.size(); ++i) {
     const std::size_t f = local_faces_[i];
     const auto& face = faces[f];
-    const double flux = convecting(flux_[f], flux_prev_[f], extrapolate), diff = nu * alpha_[f];
+    const double flux = convecting(flux_[f], flux_prev_[f], extrapolate) - grid_flux(f), diff = nu * alpha_[f];
     // Row a (flux leaves a) and row b (flux enters b: outgoing -flux).
     m.diagonal[face.a] += std::max(flux, 0.0) + diff;
     m.diagonal[face.b] += std::max(-flux, 0.0) + diff;
@@ -173,7 +173,7 @@ typename IncompressibleFlow<D>::Momentum IncompressibleFlow<D>::assemble_momentu
   for (std::size_t k = first; k < last; ++k)
     if (solved(k))
       for (std::size_t e = mesh_.boundary_start(k); e < mesh_.boundary_start(k + 1); ++e)
-        m.diagonal[k] += convecting(flux_b_[e], flux_b_prev_[e], extrapolate);
+        m.diagonal[k] += convecting(flux_b_[e], flux_b_prev_[e], extrapolate) - grid_flux_b(e);
   // The row of a velocity condition or a hole is the identity (its off-diagonal entries were left
   // at zero). A receptor's is v_r - sum_d w_d v_d = 0, scaled like a solved row (by the diagonal
   // it would have): the grids' velocities are coupled inside the momentum solve.
@@ -479,8 +479,9 @@ template <int D>
 double IncompressibleFlow<D>::max_cfl() const {
   std::vector<double> out(mesh_.nodes(), 0.0);
   for (std::size_t f : local_faces_) {
-    out[mesh_.faces()[f].a] += std::max(flux_[f], 0.0);
-    out[mesh_.faces()[f].b] += std::max(-flux_[f], 0.0);
+    const double relative = flux_[f] - grid_flux(f);  // through the moving face
+    out[mesh_.faces()[f].a] += std::max(relative, 0.0);
+    out[mesh_.faces()[f].b] += std::max(-relative, 0.0);
   }
   double cfl = 0;
   for (std::size_t k = part_->first(); k < part_->last(); ++k) cfl = std::max(cfl, opt_.time_step * out[k] / mesh_.volume(k));
@@ -541,9 +542,9 @@ void IncompressibleFlow<D>::check_finite(int outer) const {
 template <int D>
 double IncompressibleFlow<D>::largest_change(const Components& before, std::size_t offset, double dt) const {
   double change = 0;
-  for (std::size_t k = part_->first(); k < part_->last(); ++k) {
-    change = std::max(change, magnitude<D>([&](std::size_t c) { return vel_[c][k] - before[c][k - offset]; }) / dt);
-  }
+  for (std::size_t k = part_->first(); k < part_->last(); ++k)
+    if (overset_.role[k] != NodeRole::Hole)  // a hole's values are the fill's (Eq. 56), not the solution's
+      change = std::max(change, magnitude<D>([&](std::size_t c) { return vel_[c][k] - before[c][k - offset]; }) / dt);
   return part_->max(change);
 }
 
@@ -552,7 +553,7 @@ StepReport IncompressibleFlow<D>::step() {
   const std::size_t n = mesh_.nodes(), lo = part_->first(), hi = part_->last();
   if (steps_ == 0) {  // the face fluxes of the initial field (the same on every rank)
     apply_velocity_conditions(0, n, time_);
-    interpolate_receptors(vel_);
+    if (block_motion_.empty()) interpolate_receptors(vel_);  // moving: done where the connectivity was given (move_grids)
     update_boundary_fluxes(0, n, time_);
     for (std::size_t f = 0; f < mesh_.faces().size(); ++f) {
       const auto& face = mesh_.faces()[f];
@@ -570,7 +571,10 @@ StepReport IncompressibleFlow<D>::step() {
   const std::vector<double> flux_n = flux_, flux_b_n = flux_b_;
   static const char* equations[] = {"u-momentum", "v-momentum", "w-momentum"};
   for (int outer = 0; outer < opt_.outer_iterations; ++outer) {
-    interpolate_receptors(vel_);
+    // On moving grids a receptor keeps, at first, the value the last step gave it where it was:
+    // its donors' values are of their old positions (each node carries its own past, as the
+    // time derivative needs), so interpolating them at the new weights would mix the two.
+    if (block_motion_.empty() || outer > 0) interpolate_receptors(vel_);
     Momentum m = assemble_momentum(c0, c1, c2, bdf2 && outer == 0);
     // Predictor: momentum with the current pressure gradient.
     std::vector<Vector> grad_p;
@@ -603,6 +607,9 @@ StepReport IncompressibleFlow<D>::step() {
     }
     check_finite(outer);
   }
+  // Eq. (56): hole points get values, so that those a moving grid uncovers have a past (static
+  // grids uncover none: their holes keep their values).
+  if (!block_motion_.empty() && overset_.count(NodeRole::Hole) > 0) report.fill_iterations = fill_holes();
   vel_prev_ = vel_old_;
   vel_old_ = vel_;
   flux_prev_ = flux_n;

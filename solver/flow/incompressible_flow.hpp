@@ -20,6 +20,7 @@
 #include <memory>
 #include <array>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,6 +28,7 @@
 #include "shared/hdf5_checkpoint.hpp"
 #include "solver/linear/hypre_solver.hpp"
 #include "solver/mesh/dual_mesh.hpp"
+#include "solver/mesh/grid_velocity.hpp"
 #include "solver/overset/overset_nodes.hpp"
 #include "solver/parallel/node_partition.hpp"
 
@@ -39,7 +41,8 @@ class DivergenceError : public std::runtime_error {
 };
 
 // The condition on one patch of the mesh (a side of a block that is the domain's boundary).
-//   Wall     no-slip, moving with `velocity` (a lid; grid velocity later)
+//   Wall     no-slip, moving with `velocity` (a lid); on a moving grid with the grid's velocity
+//            (Eq. 58) plus `velocity`
 //   Inlet    velocity given (uniform, or `velocity_at` along the patch)
 //   Outlet   pressure given, velocity zero-gradient
 //   Slip     no flux, no shear (symmetry plane, slip wall): the normal velocity is removed
@@ -119,11 +122,18 @@ struct FlowOptions {
 
 struct StepReport {
   double time = 0;
-  double velocity_change = 0;  // max |v^(n+1) - v^n| / dt
+  double velocity_change = 0;  // max |v^(n+1) - v^n| / dt (holes left out)
   double divergence = 0;       // max |sum_f F_f| / V over the continuity nodes
   int momentum_iterations = 0;
   int pressure_iterations = 0;
   int correctors = 0;          // PISO corrections done (over all outer iterations)
+  int fill_iterations = 0;     // of the hole points' Laplace fill (Eq. 56), all variables
+};
+
+// Nodes whose role changed with a new connectivity (moving grids).
+struct RoleChanges {
+  std::size_t uncovered = 0;  // hole -> field or receptor: they start from the Laplace fill's values
+  std::size_t covered = 0;    // field or receptor -> hole
 };
 
 template <int D>
@@ -146,11 +156,27 @@ class IncompressibleFlow {
   void set_overset(OversetNodes nodes);
   const OversetNodes& overset() const { return overset_; }
 
+  // Moving grids (flow_motion.cpp; docs/flow-solver.md, "Moving grids"). Call before step(),
+  // after mesh.place() has put the blocks where they are at the step's end (t + dt), with each
+  // block's grid velocity (Eq. 57, mesh/grid_velocity.hpp; one per block) and, when it changed,
+  // the connectivity of the grids there (as set_overset). Convection then carries the flux
+  // relative to the moving faces, F_f - G_f with G_f the exact flux of the grid velocity through
+  // the dual face (its velocity at the midpoint and its gradient against the face's first
+  // moment), so the grid fluxes of every dual cell sum to zero (the discrete geometric
+  // conservation law: volumes of rigid grids do not change); continuity keeps sum_f F_f = 0; the
+  // velocity at a wall of a moving block is the grid's (Eq. 58). InputError when a moving block
+  // has an inlet, outlet, slip or far-field side.
+  void move_grids(std::vector<GridVelocity> per_block, std::optional<OversetNodes> connectivity = std::nullopt);
+  const RoleChanges& role_changes() const { return role_changes_; }
+  // The grid velocity at a node (zero on grids that do not move).
+  Vector grid_velocity_at(std::size_t node) const;
+
   // A body force per unit volume, S of Eq. (1) (propeller, manufactured solutions).
   void set_source(std::function<Vector(const Vector&, double)> source) { source_ = std::move(source); }
 
   StepReport step();
   double time() const { return time_; }
+  double time_step() const { return opt_.time_step; }
   int steps_done() const { return steps_; }
 
   const NodePartition& partition() const { return *part_; }
@@ -202,11 +228,15 @@ class IncompressibleFlow {
   double boundary_outflow(std::size_t node) const;  // sum of the node's boundary-face fluxes
   bool boundary_face_given(const typename Mesh::BoundaryFace& e) const;  // its flux given by a velocity condition
   Vector project(std::size_t node, const Vector& v) const;  // slip nodes: without the normal part
+  double grid_flux(std::size_t f) const { return grid_flux_.empty() ? 0.0 : grid_flux_[f]; }
+  double grid_flux_b(std::size_t e) const { return grid_flux_b_.empty() ? 0.0 : grid_flux_b_[e]; }
+  void refresh_geometry();  // after the mesh moved: the copies of its geometry
+  int fill_holes();         // Eq. (56) at the hole points, every variable; returns the iterations
   void check_finite(int outer) const;
   // (name, field) of everything save() writes, for a const or a mutable solver.
   template <class Self>
   static auto checkpoint_fields(Self& self);
-  // max over owned nodes (all ranks) of |v - before| / dt; before holds nodes from `offset` on.
+  // max over owned nodes (all ranks) but holes of |v - before| / dt; before holds nodes from `offset` on.
   double largest_change(const Components& before, std::size_t offset, double dt) const;  // outer < 0: the state a step starts from (collective)
   // The first node over all ranks (owned ones only) where `bad` holds, and its value there:
   // nodes() when none (collective).
@@ -284,6 +314,13 @@ class IncompressibleFlow {
   SparseMatrix pressure_matrix_;
   HypreSolver momentum_solver_, pressure_solver_;
   std::function<Vector(const Vector&, double)> source_;
+  // Moving grids (move_grids): per block, per node, per face and boundary face (empty when no
+  // block moves).
+  std::vector<GridVelocity> block_motion_;
+  std::vector<double> grid_flux_, grid_flux_b_;
+  RoleChanges role_changes_;
+  SparseMatrix fill_matrix_;
+  std::unique_ptr<HypreSolver> fill_solver_;
 };
 
 using IncompressibleFlow2d = IncompressibleFlow<2>;

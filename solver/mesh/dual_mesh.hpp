@@ -35,10 +35,12 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "shared/rigid_transform.hpp"
 #include "shared/structured_block.hpp"
 
 namespace towtank {
@@ -137,6 +139,21 @@ class DualMesh {
 
   const std::vector<Neighbour>& neighbours(std::size_t n) const { return neighbours_[n]; }
 
+  // Moving grids (dual_mesh_motion.cpp): places each block rigidly, `placement[b]` taking block
+  // b's points as built (its reference position) to where they are now. Every geometric quantity
+  // follows exactly: points, midpoints x -> R x + t; areas, edges, offsets, gradient weights
+  // v -> R v; first moments M -> R M R^T; volumes stay. Each call starts from the reference
+  // position, so placements do not accumulate round-off. Blocks that share nodes must have the
+  // same placement; periodic meshes and, in 2D, rotations out of the plane are refused
+  // (std::invalid_argument).
+  void place(const std::vector<RigidTransform>& placement);
+  // The placement of block b now (identity until place()).
+  const RigidTransform& placement(int b) const;
+  // The block whose points a node's geometry follows (its first block point's).
+  int owner_block(std::size_t n) const { return owner_block_[n]; }
+  // The points of block b where it is now, in its point order (i fastest).
+  const std::vector<Vector>& block_points(int b) const { return blocks_[static_cast<std::size_t>(b)].x; }
+
   // Gradient at every node of a nodal field (exact for linear fields).
   std::vector<Vector> gradient(const std::vector<double>& phi) const;
   // The same at the nodes `at` only (into a full-length `out`).
@@ -197,6 +214,10 @@ class DualMesh {
   std::vector<std::size_t> grad_start_, grad_col_;
   std::vector<Vector> grad_weight_;
   std::unordered_map<std::size_t, Stencil> wall_stencils_;
+  // The geometry as built, kept by the first place() (moving grids only).
+  struct Reference;
+  std::shared_ptr<const Reference> reference_;
+  std::vector<RigidTransform> placement_;
 };
 
 using DualMesh2d = DualMesh<2>;

@@ -1,0 +1,158 @@
+// The flow solver on moving grids (docs/flow-solver.md, "Moving grids"): the grid velocity and
+// the grid fluxes of rigidly moving blocks (Eqs. 57-58), and the Laplace fill of the hole points
+// (Eq. 56). Convection with the relative flux F_f - G_f is in incompressible_flow.cpp
+// (assemble_momentum), the moving walls in flow_boundaries.cpp.
+#include <algorithm>
+
+#include "shared/error.hpp"
+#include "solver/flow/incompressible_flow.hpp"
+
+namespace towtank {
+
+namespace {
+
+template <int D>
+Eigen::Vector3d in_space(const Eigen::Matrix<double, D, 1>& x) {
+  Eigen::Vector3d y = Eigen::Vector3d::Zero();
+  y.head<D>() = x;
+  return y;
+}
+
+const char* kind_name(BoundaryKind k) {
+  switch (k) {
+    case BoundaryKind::Inlet: return "an inlet";
+    case BoundaryKind::Outlet: return "an outlet";
+    case BoundaryKind::Slip: return "a slip side";
+    case BoundaryKind::FarField: return "a far field";
+    default: return "a wall";
+  }
+}
+
+}  // namespace
+
+template <int D>
+typename IncompressibleFlow<D>::Vector IncompressibleFlow<D>::grid_velocity_at(std::size_t k) const {
+  if (block_motion_.empty()) return Vector::Zero();
+  return block_motion_[static_cast<std::size_t>(mesh_.owner_block(k))].at(in_space<D>(mesh_.point(k))).template head<D>();
+}
+
+// The solver's copies of the mesh's geometry that turn with it (its gradient weights); the rest
+// (cut faces, the Rhie-Chow terms, slip normals) is rebuilt by setup_equations.
+template <int D>
+void IncompressibleFlow<D>::refresh_geometry() {
+  for (std::size_t k = 0; k < mesh_.nodes(); ++k) gradient_stencils_[k] = mesh_.gradient_stencil(k);
+}
+
+template <int D>
+void IncompressibleFlow<D>::move_grids(std::vector<GridVelocity> per_block, std::optional<OversetNodes> connectivity) {
+  if (per_block.size() != static_cast<std::size_t>(mesh_.block_count()))
+    throw std::invalid_argument("move_grids: " + std::to_string(per_block.size()) + " grid velocities for " + std::to_string(mesh_.block_count()) + " blocks");
+  const bool any = std::any_of(per_block.begin(), per_block.end(), [](const GridVelocity& g) { return g.moving(); });
+  for (const auto& e : mesh_.boundary_faces()) {
+    const BoundaryCondition<D>& bc = patches_[static_cast<std::size_t>(e.patch)];
+    if (per_block[static_cast<std::size_t>(e.patch / Mesh::sides)].moving() && bc.kind != BoundaryKind::Wall && bc.kind != BoundaryKind::Overset)
+      throw InputError("moving grids: side " + mesh_.patch_name(e.patch) + " is " + kind_name(bc.kind) +
+                       ", but its grid moves; a moving grid's sides are walls, overset sides or joined to its own blocks "
+                       "(put the inlet, outlet or far field on a grid that stays)");
+  }
+  block_motion_ = any ? std::move(per_block) : std::vector<GridVelocity>{};
+  grid_flux_.clear(), grid_flux_b_.clear();
+  if (any) {
+    // G_f = v_g(midpoint) . S + trace(grad(v_g) M): exact for the rigid (linear) field on the
+    // dual faces' planar pieces, so sum_f G_f = integral of div v_g = 0 over each dual cell.
+    for (const auto& f : mesh_.faces()) {
+      const int ba = mesh_.owner_block(f.a), bb = mesh_.owner_block(f.b);
+      const GridVelocity &g = block_motion_[static_cast<std::size_t>(ba)], &h = block_motion_[static_cast<std::size_t>(bb)];
+      const Eigen::Vector3d expected = g.velocity + g.omega.cross(h.centre - g.centre);  // g's field at h's centre
+      if (ba != bb && ((h.velocity - expected).norm() > 1e-12 * (1 + expected.norm()) || (h.omega - g.omega).norm() > 1e-12 * (1 + g.omega.norm())))
+        throw std::invalid_argument("move_grids: blocks '" + mesh_.block_name(ba) + "' and '" + mesh_.block_name(bb) +
+                                    "' share nodes, so they need one rigid grid velocity");
+      const Eigen::Matrix<double, D, D> w = g.gradient().template topLeftCorner<D, D>();
+      grid_flux_.push_back(g.at(in_space<D>(f.midpoint)).template head<D>().dot(f.area) + (w * f.moment).trace());
+    }
+    for (const auto& e : mesh_.boundary_faces()) {
+      const GridVelocity& g = block_motion_[static_cast<std::size_t>(mesh_.owner_block(e.node))];
+      grid_flux_b_.push_back(g.at(in_space<D>(Vector(mesh_.point(e.node) + e.offset))).template head<D>().dot(e.area));
+    }
+  }
+  refresh_geometry();
+  if (!connectivity) {
+    setup_equations();
+    return;
+  }
+  role_changes_ = {};
+  for (std::size_t k = 0; k < mesh_.nodes(); ++k) {
+    const bool was = overset_.role[k] == NodeRole::Hole, is = connectivity->role[k] == NodeRole::Hole;
+    role_changes_.uncovered += was && !is;
+    role_changes_.covered += !was && is;
+  }
+  set_overset(std::move(*connectivity));
+  // Before the first step the receptors take their donors' values where the grids start (after
+  // that, a step's receptor rows give them; see step()).
+  if (steps_ == 0 && block_motion_.empty()) interpolate_receptors(vel_);
+}
+
+// Eq. (56): lap(phi) = 0 at the hole points, for each velocity component and the pressure,
+// with the values of the points that are not holes as Dirichlet data and zero gradient on the
+// domain's boundary (no boundary term). Row of hole k: sum_f alpha_f (phi_k - phi_m) over its
+// faces, plus 1e-6 of that diagonal times (phi_k - its value before), which keeps a hole region
+// with no other point next to it (nothing to take values from) where it was. Symmetric positive
+// definite (Dirichlet neighbours on the right-hand side): PCG with BoomerAMG.
+template <int D>
+int IncompressibleFlow<D>::fill_holes() {
+  const std::size_t lo = part_->first(), hi = part_->last();
+  auto hole = [&](std::size_t k) { return overset_.role[k] == NodeRole::Hole; };
+  std::vector<double> diagonal(hi - lo, 0.0);
+  std::vector<std::vector<std::pair<std::size_t, double>>> off(hi - lo), fixed(hi - lo);
+  for (std::size_t f : local_faces_) {
+    const auto& face = mesh_.faces()[f];
+    const double a = alpha_[f];
+    for (auto [k, m] : {std::pair{face.a, face.b}, std::pair{face.b, face.a}}) {
+      if (!part_->owns(k) || !hole(k)) continue;
+      diagonal[k - lo] += a;
+      (hole(m) ? off : fixed)[k - lo].push_back({m, a});
+    }
+  }
+  constexpr double kKeep = 1e-6;
+  fill_matrix_.clear();
+  fill_matrix_.reserve(hi - lo);
+  for (std::size_t k = lo; k < hi; ++k) {
+    fill_matrix_.add(static_cast<long>(k), hole(k) ? (1 + kKeep) * diagonal[k - lo] + (diagonal[k - lo] > 0 ? 0.0 : 1.0) : 1.0);
+    for (const auto& [m, a] : off[k - lo]) fill_matrix_.add(static_cast<long>(m), -a);
+    fill_matrix_.end_row();
+  }
+  if (!fill_solver_) fill_solver_ = std::make_unique<HypreSolver>("hole fill", HypreSolver::Options{HypreSolver::Method::PCG, 1e-10, 200, D == 3 ? 0.5 : 0.25}, comm_);
+  int iterations = 0;
+  std::vector<std::vector<double>*> variables{&p_};
+  for (auto& c : vel_) variables.push_back(&c);
+  for (std::size_t v = 0; v < variables.size(); ++v) {
+    std::vector<double>& phi = *variables[v];
+    std::vector<double> b(hi - lo);
+    for (std::size_t k = lo; k < hi; ++k) {
+      if (!hole(k)) {
+        b[k - lo] = phi[k];
+        continue;
+      }
+      double sum = (kKeep * diagonal[k - lo] + (diagonal[k - lo] > 0 ? 0.0 : 1.0)) * phi[k];
+      for (const auto& [m, a] : fixed[k - lo]) sum += a * phi[m];
+      b[k - lo] = sum;
+    }
+    std::vector<double> x = owned_part(phi);
+    iterations += solve(*fill_solver_, fill_matrix_, b, x, v == 0, "hole fill").iterations;
+    set_owned_part(phi, x);
+    part_->exchange({&phi});
+  }
+  return iterations;
+}
+
+// This file's members of both instantiations (the class is instantiated in incompressible_flow.cpp).
+#define TOWTANK_MOTION_MEMBERS(D)                                                                                   \
+  template IncompressibleFlow<D>::Vector IncompressibleFlow<D>::grid_velocity_at(std::size_t) const;               \
+  template void IncompressibleFlow<D>::refresh_geometry();                                                          \
+  template void IncompressibleFlow<D>::move_grids(std::vector<GridVelocity>, std::optional<OversetNodes>);         \
+  template int IncompressibleFlow<D>::fill_holes();
+TOWTANK_MOTION_MEMBERS(2)
+TOWTANK_MOTION_MEMBERS(3)
+#undef TOWTANK_MOTION_MEMBERS
+
+}  // namespace towtank

@@ -1,0 +1,74 @@
+#include "solver/overset/overset_motion.hpp"
+
+#include <chrono>
+
+namespace towtank::overset {
+
+template <int D>
+MovingOverset<D>::MovingOverset(const connectivity::Assembly& assembly, std::vector<int> groups, DualMesh<D>& mesh, IncompressibleFlow<D>& flow,
+                                ConnectivityBackend& backend, ObjectMotion motion, DonorOrder donors)
+    : assembly_(assembly), groups_(std::move(groups)), mesh_(mesh), flow_(flow), backend_(backend), motion_(std::move(motion)), donors_(donors),
+      reference_(connectivity::grid_transforms(assembly)) {
+  // One centre per group, so that blocks joined within a group get one rigid grid velocity.
+  std::vector<Eigen::Vector3d> sum(groups_.size(), Eigen::Vector3d::Zero());
+  std::vector<double> count(groups_.size(), 0);
+  for (int b = 0; b < mesh_.block_count(); ++b)
+    for (const auto& x : mesh_.block_points(b)) {
+      sum[static_cast<std::size_t>(groups_[static_cast<std::size_t>(b)])].template head<D>() += x;
+      count[static_cast<std::size_t>(groups_[static_cast<std::size_t>(b)])] += 1;
+    }
+  for (int b = 0; b < mesh_.block_count(); ++b) {
+    const auto g = static_cast<std::size_t>(groups_[static_cast<std::size_t>(b)]);
+    centre_.push_back(sum[g] / count[g]);
+  }
+  const double t = flow_.time(), dt = flow.time_step();
+  history_ = {block_placements(t), block_placements(t - dt)};
+  mesh_.place(history_[0]);
+  flow_.move_grids(std::vector<GridVelocity>(static_cast<std::size_t>(mesh_.block_count())),
+                   overset_nodes(mesh_, request(t, flow_.steps_done()), assembly_.source, assembly_.accept_orphans, donors_));
+}
+
+template <int D>
+std::vector<RigidTransform> MovingOverset<D>::block_placements(double t) {
+  for (const auto& p : motion_(t)) assembly_.objects.set_local(p.object, p.local);
+  const std::vector<RigidTransform> now = connectivity::grid_transforms(assembly_);
+  std::vector<RigidTransform> placed;
+  for (std::size_t g = 0; g < now.size(); ++g) placed.push_back(now[g] * reference_[g].inverse());
+  return placed;
+}
+
+template <int D>
+connectivity::DomainConnectivity MovingOverset<D>::request(double t, std::int64_t step) {
+  ConnectivityRequest r;
+  r.step = step;
+  r.time = t;
+  for (const auto& p : motion_(t)) r.objects.push_back(p);
+  return backend_.update(r);
+}
+
+template <int D>
+MovingStep MovingOverset<D>::step() {
+  MovingStep out;
+  const double dt = flow_.time_step(), t = flow_.time() + dt;
+  const double waited = backend_.wait_seconds();
+  const connectivity::DomainConnectivity dci = request(t, flow_.steps_done() + 1);
+  out.connectivity_seconds = backend_.wait_seconds() - waited;
+  const std::vector<RigidTransform> now = block_placements(t);
+  mesh_.place(now);
+  const bool bdf2 = flow_.steps_done() > 0;  // as the flow's time derivative
+  std::vector<GridVelocity> velocity;
+  for (std::size_t b = 0; b < now.size(); ++b)
+    velocity.push_back(grid_velocity(centre_[b], now[b], history_[0][b], bdf2 ? &history_[1][b] : nullptr, dt));
+  flow_.move_grids(std::move(velocity), overset_nodes(mesh_, dci, assembly_.source, assembly_.accept_orphans, donors_));
+  out.roles = flow_.role_changes();
+  out.receptors = flow_.overset().count(NodeRole::Receptor);
+  out.holes = flow_.overset().count(NodeRole::Hole);
+  out.flow = flow_.step();
+  history_ = {now, history_[0]};
+  return out;
+}
+
+template class MovingOverset<2>;
+template class MovingOverset<3>;
+
+}  // namespace towtank::overset

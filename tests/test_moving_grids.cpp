@@ -1,0 +1,268 @@
+// Moving grids (issue #6, seed paper Eqs. 57-58): a placed mesh is the mesh of the moved blocks
+// (DualMesh::place), exactly; bad placements are refused.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <functional>
+
+#include "solver/flow/incompressible_flow.hpp"
+#include "solver/mesh/dual_mesh.hpp"
+#include "solver/overset/overset_case.hpp"
+#include "solver/overset/overset_motion.hpp"
+
+using namespace towtank;
+
+namespace {
+
+StructuredBlock block_of(const std::string& name, int ni, int nj, int nk, const std::function<Eigen::Vector3d(int, int, int)>& at) {
+  StructuredBlock b(name, ni, nj, nk);
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) b.set_point(i, j, k, at(i, j, k));
+  return b;
+}
+
+StructuredBlock moved(StructuredBlock b, const RigidTransform& t) {
+  for (std::size_t n = 0; n < b.point_count(); ++n) {
+    const Eigen::Vector3d x = t.apply(b.point(n));
+    b.x()[n] = x.x(), b.y()[n] = x.y(), b.z()[n] = x.z();
+  }
+  return b;
+}
+
+// A curved background and a warped patch over it, two groups (overset: no shared nodes).
+std::vector<StructuredBlock> two_grids(int nk) {
+  auto z = [nk](int k) { return nk == 1 ? 0.0 : 0.4 * k + 0.03 * k * k; };
+  return {block_of("background", 9, 7, nk, [&](int i, int j, int k) { return Eigen::Vector3d(0.5 * i + 0.02 * j * j, 0.4 * j + 0.03 * std::sin(i), z(k)); }),
+          block_of("patch", 6, 5, nk, [&](int i, int j, int k) { return Eigen::Vector3d(1 + 0.3 * i + 0.05 * j, 0.8 + 0.25 * j + 0.02 * i * i, z(k) + 0.01 * i); })};
+}
+
+template <int D>
+void require_same_geometry(const DualMesh<D>& a, const DualMesh<D>& b) {
+  const double tol = 1e-12;
+  REQUIRE(a.nodes() == b.nodes());
+  for (std::size_t n = 0; n < a.nodes(); ++n) {
+    REQUIRE((a.point(n) - b.point(n)).norm() < tol);
+    REQUIRE(a.volume(n) == Approx(b.volume(n)).epsilon(1e-13));
+    REQUIRE(a.neighbours(n).size() == b.neighbours(n).size());
+    for (std::size_t m = 0; m < a.neighbours(n).size(); ++m) REQUIRE((a.neighbours(n)[m].offset - b.neighbours(n)[m].offset).norm() < tol);
+    const auto sa = a.gradient_stencil(n), sb = b.gradient_stencil(n);
+    REQUIRE(sa.size() == sb.size());
+    for (std::size_t m = 0; m < sa.size(); ++m) REQUIRE((sa[m].second - sb[m].second).norm() < 1e-10);
+    if (a.on_boundary(n)) {
+      const auto &wa = a.wall_gradient_stencil(n), &wb = b.wall_gradient_stencil(n);
+      REQUIRE(wa.size() == wb.size());
+      for (std::size_t m = 0; m < wa.size(); ++m) REQUIRE((wa[m].second - wb[m].second).norm() < 1e-10);
+    }
+  }
+  REQUIRE(a.faces().size() == b.faces().size());
+  for (std::size_t f = 0; f < a.faces().size(); ++f) {
+    const auto &fa = a.faces()[f], &fb = b.faces()[f];
+    REQUIRE((fa.area - fb.area).norm() < tol);
+    REQUIRE((fa.midpoint - fb.midpoint).norm() < tol);
+    REQUIRE((fa.edge - fb.edge).norm() < tol);
+    REQUIRE((fa.moment - fb.moment).norm() < tol);
+  }
+  REQUIRE(a.boundary_faces().size() == b.boundary_faces().size());
+  for (std::size_t e = 0; e < a.boundary_faces().size(); ++e) {
+    REQUIRE((a.boundary_faces()[e].area - b.boundary_faces()[e].area).norm() < tol);
+    REQUIRE((a.boundary_faces()[e].offset - b.boundary_faces()[e].offset).norm() < tol);
+  }
+  for (int blk = 0; blk < a.block_count(); ++blk)
+    for (std::size_t q = 0; q < a.block_points(blk).size(); ++q) REQUIRE((a.block_points(blk)[q] - b.block_points(blk)[q]).norm() < tol);
+}
+
+}  // namespace
+
+TEST_CASE("a placed planar mesh is the mesh of the moved blocks", "[moving]") {
+  const auto blocks = two_grids(1);
+  const RigidTransform t = RigidTransform::rotation_about(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix(), {1.5, 1.2, 0}) *
+                           RigidTransform::translation_by({0.3, -0.2, 0});
+  DualMesh2d placed(blocks, {}, {0, 1});
+  placed.place({RigidTransform::identity(), t});
+  placed.place({RigidTransform::identity(), t});  // from the reference each time: no accumulation
+  const DualMesh2d rebuilt({blocks[0], moved(blocks[1], t)}, {}, {0, 1});
+  require_same_geometry(placed, rebuilt);
+  REQUIRE(placed.placement(1).is_approx(t));
+  placed.place({RigidTransform::identity(), RigidTransform::identity()});
+  require_same_geometry(placed, DualMesh2d(blocks, {}, {0, 1}));
+}
+
+TEST_CASE("a placed mesh in space is the mesh of the moved blocks", "[moving]") {
+  const auto blocks = two_grids(4);
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.3, Eigen::Vector3d(1, 1, 0).normalized())).toRotationMatrix();
+  const RigidTransform t = RigidTransform::rotation_about(r, {1.5, 1.2, 0.5}) * RigidTransform::translation_by({0.1, 0.2, -0.3});
+  DualMesh3d placed(blocks, {}, {0, 1});
+  placed.place({t, t.inverse()});
+  require_same_geometry(placed, DualMesh3d({moved(blocks[0], t), moved(blocks[1], t.inverse())}, {}, {0, 1}));
+}
+
+TEST_CASE("placements a mesh cannot take are refused clearly", "[moving]") {
+  const auto blocks = two_grids(1);
+  DualMesh2d mesh(blocks, {}, {0, 1});
+  const RigidTransform tilt = RigidTransform::rotation_about(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()).toRotationMatrix(), {0, 0, 0});
+  REQUIRE_THROWS_WITH(mesh.place({RigidTransform::identity(), tilt}), Catch::Contains("'patch'") && Catch::Contains("rotate about z only"));
+  REQUIRE_THROWS_WITH(mesh.place({RigidTransform::identity()}), Catch::Contains("1 placements for 2 blocks"));
+  // Two blocks joined at an interface move as one.
+  const StructuredBlock left = block_of("left", 4, 3, 1, [](int i, int j, int) { return Eigen::Vector3d(i, j, 0); });
+  const StructuredBlock right = block_of("right", 4, 3, 1, [](int i, int j, int) { return Eigen::Vector3d(3 + i, j, 0); });
+  DualMesh2d joined({left, right});
+  REQUIRE_THROWS_WITH(joined.place({RigidTransform::identity(), RigidTransform::translation_by({1, 0, 0})}),
+                      Catch::Contains("'left' and 'right' share nodes"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Free-stream preservation through a moving, rotating overset assembly.
+
+namespace {
+
+using namespace towtank::connectivity;
+
+// [0, 3] x [0, 2], 31 x 21, and a square patch of half-width 0.5 (21 x 21, turned by 0.5) at
+// (1.5, 1) that belongs to the object "patch"; the background's points under the patch are
+// holes (overlap minimisation), so moving the patch covers and uncovers them.
+Assembly moving_patch_assembly() {
+  Assembly a;
+  a.source = "moving_patch_assembly";
+  a.objects = ObjectHierarchy::from_parents({{"patch", ""}});
+  AssemblyGrid p;
+  p.entry = "patch", p.object = "patch", p.motion = MotionClass::Object;
+  p.block = block_of("patch", 21, 21, 1, [](int i, int j, int) {
+    const double x = 0.5 * (-1 + i / 10.0), y = 0.5 * (-1 + j / 10.0), c = std::cos(0.5), s = std::sin(0.5);
+    return Eigen::Vector3d(1.5 + c * x - s * y, 1 + s * x + c * y, 0);
+  });
+  for (int f = 0; f < 4; ++f) p.faces[static_cast<std::size_t>(f)] = FaceKind::Overset;
+  AssemblyGrid bg;
+  bg.entry = "background";
+  bg.block = block_of("background", 31, 21, 1, [](int i, int j, int) { return Eigen::Vector3d(0.1 * i, 0.1 * j, 0); });
+  for (int f = 0; f < 4; ++f) bg.faces[static_cast<std::size_t>(f)] = FaceKind::FarField;
+  a.grids = {p, bg};
+  return a;
+}
+
+// The patch turns about its centre and moves on a curve: angle 0.8 sin(2 t), offset
+// (0.2 sin(1.5 t), 0.1 (1 - cos t)).
+std::vector<protocol::ObjectPlacement> patch_motion(double t) {
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.8 * std::sin(2 * t), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return {{"patch", RigidTransform::translation_by({0.2 * std::sin(1.5 * t), 0.1 * (1 - std::cos(t)), 0}) * RigidTransform::rotation_about(r, {1.5, 1, 0})}};
+}
+
+}  // namespace
+
+TEST_CASE("uniform flow through a moving, rotating overset assembly stays uniform", "[moving]") {
+  const Assembly a = moving_patch_assembly();
+  const auto blocks = overset::assembly_blocks(a);
+  DualMesh2d mesh(blocks.blocks, {}, blocks.groups);
+  const Eigen::Vector2d u(1.0, 0.25);
+  // Patch sides overset; the background's inflow sides (imin, jmin) an inlet, the others an outlet.
+  std::vector<BoundaryCondition2d> bc(8, BoundaryCondition2d::overset());
+  bc[4] = bc[6] = BoundaryCondition2d::inlet(u);
+  bc[5] = bc[7] = BoundaryCondition2d::outlet(0);
+  FlowOptions o;
+  o.reynolds = 100, o.time_step = 0.02;
+  IncompressibleFlow2d flow(mesh, bc, o);
+  std::fill(flow.u().begin(), flow.u().end(), u.x());
+  std::fill(flow.v().begin(), flow.v().end(), u.y());
+  Assembly engine_assembly = a;
+  auto backend = overset::make_backend({"inprocess"}, engine_assembly);
+  overset::MovingOverset<2> loop(a, blocks.groups, mesh, flow, *backend, patch_motion);
+  std::size_t uncovered = 0, covered = 0;
+  for (int n = 0; n < 100; ++n) {
+    const overset::MovingStep s = loop.step();
+    uncovered += s.roles.uncovered, covered += s.roles.covered;
+    REQUIRE(s.holes > 10);
+  }
+  double error = 0, pressure = 0;
+  for (std::size_t k = 0; k < mesh.nodes(); ++k) {
+    error = std::max(error, (flow.velocity_at(k) - u).norm());
+    pressure = std::max(pressure, std::abs(flow.p()[k]));
+  }
+  INFO("velocity error " << error << ", pressure " << pressure << "; " << uncovered << " points uncovered, " << covered << " covered");
+  CHECK(error <= 1e-10);
+  CHECK(pressure <= 1e-10);
+  // The patch moved over the background: holes were uncovered and covered, and got values.
+  CHECK(uncovered > 10);
+  CHECK(covered > 10);
+  // It is where the motion put it.
+  const RigidTransform placed = patch_motion(flow.time())[0].local;
+  CHECK((mesh.block_points(0)[0] - placed.apply(a.grids[0].block.point(0)).head<2>()).norm() < 1e-12);
+}
+
+namespace {
+
+// Couette flow u = y in a channel [0, 3] x [0, 1] (31 x 11; a wall at rest below, one moving at
+// u = 1 above, inlet u = y, outlet) with a patch (half-width 0.3, 13 x 13, turned by 0.5) moving
+// over it by `motion` for 2 time units; the largest velocity error of the points that are not
+// holes, and the largest pressure.
+std::pair<double, double> couette_errors(const overset::ObjectMotion& motion, double dt) {
+  Assembly a;
+  a.source = "couette_with_moving_patch";
+  a.objects = ObjectHierarchy::from_parents({{"patch", ""}});
+  AssemblyGrid p;
+  p.entry = "patch", p.object = "patch", p.motion = MotionClass::Object;
+  p.block = block_of("patch", 13, 13, 1, [](int i, int j, int) {
+    const double x = 0.3 * (-1 + i / 6.0), y = 0.3 * (-1 + j / 6.0), c = std::cos(0.5), s = std::sin(0.5);
+    return Eigen::Vector3d(1.5 + c * x - s * y, 0.5 + s * x + c * y, 0);
+  });
+  for (int f = 0; f < 4; ++f) p.faces[static_cast<std::size_t>(f)] = FaceKind::Overset;
+  AssemblyGrid bg;
+  bg.entry = "channel";
+  bg.block = block_of("channel", 31, 11, 1, [](int i, int j, int) { return Eigen::Vector3d(0.1 * i, 0.1 * j, 0); });
+  for (int f = 0; f < 4; ++f) bg.faces[static_cast<std::size_t>(f)] = FaceKind::FarField;
+  a.grids = {p, bg};
+  const auto blocks = overset::assembly_blocks(a);
+  DualMesh2d mesh(blocks.blocks, {}, blocks.groups);
+  std::vector<BoundaryCondition2d> bc(8, BoundaryCondition2d::overset());
+  bc[4] = BoundaryCondition2d::inlet([](const Eigen::Vector2d& x) { return Eigen::Vector2d(x.y(), 0); });
+  bc[5] = BoundaryCondition2d::outlet(0);
+  bc[6] = BoundaryCondition2d::wall();
+  bc[7] = BoundaryCondition2d::wall(Eigen::Vector2d(1, 0));
+  FlowOptions o;
+  o.reynolds = 10, o.time_step = dt;
+  o.pressure_tolerance = o.momentum_tolerance = 1e-12;
+  IncompressibleFlow2d flow(mesh, bc, o);
+  for (std::size_t k = 0; k < mesh.nodes(); ++k) flow.u()[k] = mesh.point(k).y();
+  Assembly engine_assembly = a;
+  auto backend = overset::make_backend({"inprocess"}, engine_assembly);
+  overset::MovingOverset<2> loop(a, blocks.groups, mesh, flow, *backend, motion);
+  for (int n = 0; n < static_cast<int>(std::lround(2 / dt)); ++n) loop.step();
+  double error = 0, pressure = 0;
+  for (std::size_t k = 0; k < mesh.nodes(); ++k)
+    if (flow.overset().role[k] != NodeRole::Hole) {
+      error = std::max(error, (flow.velocity_at(k) - Eigen::Vector2d(mesh.point(k).y(), 0)).norm());
+      pressure = std::max(pressure, std::abs(flow.p()[k]));
+    }
+  return {error, pressure};
+}
+
+}  // namespace
+
+// A translating patch: the field is linear, so interpolation and the spatial terms are exact, and
+// a patch point's velocity changes only because it moves: BDF2 of u along its path is the grid
+// velocity's y-component by Eq. (57). Only the relative convecting flux F - G gives that (with G
+// left out the error is 7e-3), and only receptors that keep their values from where they were
+// at the step's start (interpolating the moved donors' old values at the new weights: an error
+// of order dt, 3e-4 here).
+TEST_CASE("Couette flow seen by a translating patch stays exact", "[moving]") {
+  auto motion = [](double t) {
+    return std::vector<protocol::ObjectPlacement>{{"patch", RigidTransform::translation_by({0.3 * std::sin(2 * t), 0.05 * std::sin(3 * t), 0})}};
+  };
+  const auto [error, pressure] = couette_errors(motion, 0.02);
+  INFO("largest velocity error " << error << ", pressure " << pressure);
+  CHECK(error <= 1e-10);
+  CHECK(pressure <= 1e-10);
+}
+
+// A turning patch: its grid velocity is the rigid part of Eq. (57) (grid_velocity.hpp), O(dt^2)
+// from it, so the error is of second order in time.
+TEST_CASE("Couette flow seen by a turning patch: second order in time", "[moving]") {
+  auto motion = [](double t) {
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(0.6 * std::sin(2 * t), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return std::vector<protocol::ObjectPlacement>{
+        {"patch", RigidTransform::translation_by({0.2 * std::sin(2 * t), 0.03 * std::sin(3 * t), 0}) * RigidTransform::rotation_about(r, {1.5, 0.5, 0})}};
+  };
+  const auto coarse = couette_errors(motion, 0.04), fine = couette_errors(motion, 0.02);
+  INFO("largest velocity errors " << coarse.first << " (dt 0.04), " << fine.first << " (dt 0.02)");
+  CHECK(std::log2(coarse.first / fine.first) >= 1.8);
+}
