@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The main job. Sets up (installs what is missing, builds), then runs a case:
-#   scripts/run.sh                          the default case (cases/sphere_grids)
+#   scripts/run.sh                          the default case: cases/oscillating_cylinder/coarse.yaml,
+#                                           a cylinder oscillating in fluid at rest on moving
+#                                           overset grids, through the connectivity daemon
+#                                           (two periods, a minute or two)
 #   scripts/run.sh cases/<name>             another case folder: its case.yaml, or its assembly.yaml
 #   scripts/run.sh path/to/case.yaml
 # A flow case on overset grids (cases/cylinder_overset: `overset:` in its case.yaml) runs as the
@@ -16,7 +19,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
-case_arg=${1:-cases/sphere_grids}
+case_arg=${1:-cases/oscillating_cylinder/coarse.yaml}
 
 # with_daemon ASSEMBLY RUN_DIR WHERE SOLVER_COMMAND...: the connectivity daemon on the assembly
 # and the solver command beside it; Ctrl-C stops both; exits with the solver's status, or the
@@ -59,10 +62,13 @@ assembly=$(sed -n -e '/^overset:/,/^[^ #]/s/^  assembly: *\([^ #,}]*\).*/\1/p' -
 if [ -n "$assembly" ]; then
   case_dir=$(dirname "$case_file")
   [ "${assembly#/}" != "$assembly" ] || assembly="$case_dir/$assembly"
+  # case.yaml writes into output/, another case file NAME.yaml into output_NAME/
+  stem=$(basename "$case_file" .yaml)
   out="$case_dir/output"
+  [ "$stem" = case ] || out="$case_dir/output_$stem"
   run_dir="$out/run"
   mkdir -p "$run_dir"
-  with_daemon "$assembly" "$run_dir" "results in $out (fields.pvd for ParaView, forces.csv), the daemon's log in $run_dir" \
+  with_daemon "$assembly" "$run_dir" "results in $out (fields.pvd for ParaView, forces.csv and its plot forces.png), the daemon's log in $run_dir" \
     "$BUILD_DIR/solver/towtank" run "$case_file" --output "$out" --connectivity daemon --run-dir "$run_dir" "${@:2}"
 fi
 "$BUILD_DIR/solver/towtank" prepare "$case_file" "${@:2}"

@@ -52,6 +52,7 @@ target_sources(towtank_solver PRIVATE
   flow/flow_case.cpp
   overset/overset_case.cpp
   overset/overset_motion.cpp
+  overset/object_motion.cpp
   cli/run_command.cpp
 )
 target_link_libraries(towtank_solver PUBLIC towtank::hypre MPI::MPI_CXX PRIVATE muparser::muparser)

@@ -51,4 +51,5 @@ add_test(NAME cli.run_flow_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_
 set_tests_properties(cli.run_flow_mpi PROPERTIES PROCESSORS 2)
 add_test(NAME cli.suggar_like COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/suggar_like.sh $<TARGET_FILE:suggar_like> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.run_overset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_overset.sh $<TARGET_FILE:towtank> $<TARGET_FILE:suggar_like>)
+add_test(NAME cli.run_moving_overset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_moving_overset.sh $<TARGET_FILE:towtank> $<TARGET_FILE:suggar_like>)
 add_test(NAME cli.protocol COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/protocol.sh $<TARGET_FILE:towtank> $<TARGET_FILE:suggar_like> ${PROJECT_SOURCE_DIR})

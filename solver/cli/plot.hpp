@@ -7,13 +7,14 @@
 namespace towtank {
 
 struct PlotSeries {
-  int column;  // 1-based CSV column for y; x is column 1
+  int column;  // 1-based CSV column for y
   std::string title;
 };
 
 // Writes PNG (and the .gp script beside it, to re-run or edit). Returns false, with a warning
 // that says what to install, when gnuplot is not on the PATH; the CSV is the result either way.
+// x is column `x_column` (1-based).
 bool plot_csv(const std::filesystem::path& csv, const std::filesystem::path& png, const std::string& title,
-              const std::string& x_label, const std::string& y_label, const std::vector<PlotSeries>& series);
+              const std::string& x_label, const std::string& y_label, const std::vector<PlotSeries>& series, int x_column = 1);
 
 }  // namespace towtank

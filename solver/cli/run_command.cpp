@@ -18,12 +18,15 @@
 #include "shared/hdf5_checkpoint.hpp"
 #include "shared/grid_source.hpp"
 #include "shared/vtk_writer.hpp"
+#include "solver/cli/plot.hpp"
 #include "solver/cli/run_context.hpp"
 #include "solver/flow/flow_case.hpp"
 #include "solver/flow/incompressible_flow.hpp"
 #include "solver/flow/point_probes.hpp"
 #include "solver/flow/wall_forces.hpp"
+#include "solver/overset/object_motion.hpp"
 #include "solver/overset/overset_case.hpp"
+#include "solver/overset/overset_motion.hpp"
 
 namespace towtank {
 namespace {
@@ -123,9 +126,25 @@ std::vector<bool> overset_patches(const CaseBlocks& g) {
   return patches;
 }
 
+// The blocks where the mesh has them now (moving grids; as given otherwise).
 template <int D>
-void write_fields(const std::filesystem::path& dir, const std::string& name, const std::vector<StructuredBlock>& blocks, const DualMesh<D>& mesh,
+std::vector<StructuredBlock> placed_blocks(const std::vector<StructuredBlock>& blocks, const DualMesh<D>& mesh) {
+  std::vector<StructuredBlock> out = blocks;
+  for (std::size_t b = 0; b < out.size(); ++b) {
+    if (mesh.placement(static_cast<int>(b)).is_approx(RigidTransform::identity(), 0)) continue;
+    const auto& x = mesh.block_points(static_cast<int>(b));
+    for (std::size_t q = 0; q < x.size(); ++q) {
+      out[b].x()[q] = x[q][0], out[b].y()[q] = x[q][1];
+      if (D == 3) out[b].z()[q] = x[q][D - 1];
+    }
+  }
+  return out;
+}
+
+template <int D>
+void write_fields(const std::filesystem::path& dir, const std::string& name, const std::vector<StructuredBlock>& reference, const DualMesh<D>& mesh,
                   const IncompressibleFlow<D>& flow, PvdSeries& series) {
+  const std::vector<StructuredBlock> blocks = placed_blocks(reference, mesh);
   std::vector<std::vector<VtkPointField>> fields;
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     std::vector<double> velocity(3 * blocks[b].point_count(), 0.0), pressure(blocks[b].point_count());
@@ -285,7 +304,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
   std::vector<std::string> names;
   for (const StructuredBlock& b : blocks) names.push_back(b.name());
   const std::vector<PeriodicPair> periodic = periodic_pairs(c, names, D);
-  const DualMesh<D> mesh = [&] {
+  DualMesh<D> mesh = [&] {
     try {
       return DualMesh<D>(blocks, periodic, grid.groups);
     } catch (const InputError& e) {
@@ -295,7 +314,11 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
   const std::vector<BoundaryCondition<D>> bcs = boundary_conditions(c, mesh, overset_patches<D>(grid));
   IncompressibleFlow<D> flow(mesh, bcs, flow_options(c), MPI_COMM_WORLD);
   std::unique_ptr<overset::ConnectivityBackend> connectivity;
-  if (grid.overset) {
+  if (c.has("bodies") && !grid.overset)
+    c.list("bodies").front().fail("name", "bodies move the objects of an overset assembly, and this case has none: give `overset:` with an assembly file");
+  const overset::ObjectMotion motion = grid.overset ? overset::object_motion(c, grid.overset->assembly) : overset::ObjectMotion{};
+  std::unique_ptr<overset::MovingOverset<D>> moving;  // made after a restart: where the grids are depends on the time
+  if (grid.overset && !motion) {
     auto t = r.timers.scope("overset setup");  // the connectivity and the solver's node roles and patterns
     connectivity = overset::connect_overset(*grid.overset, mesh, flow);
   }
@@ -330,6 +353,20 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
     if (root) truncate_history(r.output / "residuals.csv", double(first - 1));
     spdlog::info("restarted from {} at step {} (t = {})", a.restart, first - 1, flow.time());
   }
+  std::ofstream overset_csv;  // moving grids: the connectivity of each step
+  if (motion) {
+    auto t = r.timers.scope("overset setup");
+    connectivity = overset::open_backend(*grid.overset);
+    try {
+      moving = std::make_unique<overset::MovingOverset<D>>(grid.overset->assembly, grid.groups, mesh, flow, *connectivity, motion, grid.overset->donors);
+    } catch (const overset::ConnectivityLost& e) {
+      throw overset::ConnectivityLost(e.what() + overset::lost_hint(*grid.overset));
+    }
+    overset::log_overset(*grid.overset, flow, connectivity->wait_seconds());
+    if (root && !a.restart.empty()) truncate_history(r.output / "overset.csv", double(first - 1));
+    if (root) overset_csv.open(r.output / "overset.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
+    if (root && a.restart.empty()) overset_csv << "step,time,receptors,holes,uncovered,covered,connectivity_seconds,fill_iterations\n";
+  }
   std::ofstream history;
   if (root) history.open(r.output / "residuals.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
   if (root && a.restart.empty()) history << "step,time,velocity_change,divergence,cfl,momentum_iterations,pressure_iterations,correctors\n";
@@ -357,7 +394,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
   std::vector<ProbePoint> probe_points;
   if (c.has("probes"))
     for (const config::Section& pr : c.list("probes")) probe_points.push_back({pr.get_text("name"), pr.get_vector("point")});
-  const PointProbes<D> probes(blocks, mesh, probe_points, a.case_file, flow.overset().count(NodeRole::Hole) ? &flow.overset().role : nullptr);
+  PointProbes<D> probes(blocks, mesh, probe_points, a.case_file, flow.overset().count(NodeRole::Hole) ? &flow.overset().role : nullptr, moving != nullptr);
   if (!probes.empty() && root) {
     if (!a.restart.empty()) truncate_history(r.output / "probes.csv", double(first - 1));
     probes_csv.open(r.output / "probes.csv", mode);
@@ -370,7 +407,22 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
   try {
     for (n = first; n <= steps; ++n) {
       StepReport s;
-      {
+      if (moving) {
+        overset::MovingStep m;
+        {
+          auto t = r.timers.scope("flow step");
+          try {
+            m = moving->step();
+          } catch (const overset::ConnectivityLost& e) {
+            throw overset::ConnectivityLost(e.what() + overset::lost_hint(*grid.overset));
+          }
+        }
+        s = m.flow;
+        if (!probes.empty()) probes.relocate(flow.overset().count(NodeRole::Hole) ? &flow.overset().role : nullptr);
+        if (root)
+          overset_csv << n << "," << m.flow.time << "," << m.receptors << "," << m.holes << "," << m.roles.uncovered << "," << m.roles.covered << ","
+                      << m.connectivity_seconds << "," << m.flow.fill_iterations << "\n";
+      } else {
         auto t = r.timers.scope("flow step");
         s = flow.step();
       }
@@ -410,6 +462,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
           history.flush();
           forces_csv.flush();
           probes_csv.flush();
+          overset_csv.flush();
           write_checkpoint(checkpoint, n, dt, flow);
         }
         last_checkpoint = n;
@@ -446,6 +499,14 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
     write_fields(r.output / "fields", "final", blocks, mesh, flow, series);
   }
   write_samples(c, &r.output, blocks, mesh, flow, a.case_file);
+  if (c.has("forces")) {
+    forces_csv.close();
+    const int cx = D == 2 ? 7 : 9;
+    std::vector<PlotSeries> coefficients{{cx, "cx"}, {cx + 1, "cy"}};
+    if (D == 3) coefficients.push_back({cx + 2, "cz"});
+    if (plot_csv(r.output / "forces.csv", r.output / "forces.png", "wall force coefficients", "t", "coefficient", coefficients, 2))
+      spdlog::info("force history: {} (plot {})", (r.output / "forces.csv").string(), (r.output / "forces.png").string());
+  }
   spdlog::info("fields for ParaView: {}; residual history: {}", (r.output / "fields.pvd").string(), (r.output / "residuals.csv").string());
   spdlog::info("where the time went:\n{}", r.timers.table());
   return 0;

@@ -1,6 +1,7 @@
 #include "solver/motions/six_dof_body.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -97,6 +98,16 @@ void SixDofBody::accept() {
 
 RigidTransform SixDofBody::placement() const {
   const Vector6d& e = current_.eta;
+  return body_placement((e.head<3>() - eta_start_.head<3>()).eval(), EulerAngles{e[3], e[4], e[5]}, body_.centre_of_rotation);
+}
+
+bool SixDofBody::all_held() const {
+  return std::none_of(dofs_.begin(), dofs_.end(), [](const DofSpec& d) { return d.mode == DofMode::Predicted; });
+}
+
+RigidTransform SixDofBody::held_placement(double t) const {
+  if (!all_held()) throw std::logic_error("SixDofBody::held_placement: body '" + name_ + "' has predicted degrees of freedom");
+  const Vector6d e = held(t, current_).eta;
   return body_placement((e.head<3>() - eta_start_.head<3>()).eval(), EulerAngles{e[3], e[4], e[5]}, body_.centre_of_rotation);
 }
 

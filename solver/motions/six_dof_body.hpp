@@ -62,6 +62,10 @@ class SixDofBody {
   // Where the body is: ship-frame points to earth frame (x_e = J1 (x_s - x_rot) + x_rot + eta1),
   // eta1 the displacement of the centre of rotation from where it starts.
   RigidTransform placement() const;
+  // Where the body is at time t when none of its degrees of freedom is predicted (a prescribed
+  // motion: each fixed or a function of time), without stepping; std::logic_error otherwise.
+  RigidTransform held_placement(double t) const;
+  bool all_held() const;
   Vector6d ship_velocity() const;
 
   // Restart: the state and history as numbers, and back; a restored body continues bit for bit.

@@ -76,30 +76,47 @@ std::vector<std::array<bool, 6>> overset_sides(const connectivity::Assembly& a) 
   return sides;
 }
 
+std::string lost_hint(const OversetCase& c) {
+  return c.backend.kind == "daemon" ? " (start the daemon first: suggar_like serve " + c.assembly_file + " --run-dir " + c.backend.run_dir +
+                                          "; scripts/run.sh does; or run with --connectivity inprocess)"
+                                    : "";
+}
+
+std::unique_ptr<ConnectivityBackend> open_backend(OversetCase& c) {
+  if (!c.backend.record_dir.empty()) std::filesystem::create_directories(c.backend.record_dir);
+  try {
+    return make_backend(c.backend, c.assembly);
+  } catch (const ConnectivityLost& e) {
+    throw ConnectivityLost(e.what() + lost_hint(c));
+  }
+}
+
+template <int D>
+void log_overset(const OversetCase& c, const IncompressibleFlow<D>& flow, double seconds) {
+  const OversetNodes& o = flow.overset();
+  spdlog::info("overset ({} connectivity, {} donors): {} field nodes, {} receptors, {} holes{}; {:.3f} s", c.backend.kind,
+               c.donors == DonorOrder::Quadratic ? "quadratic" : "linear", o.count(NodeRole::Field), o.count(NodeRole::Receptor),
+               o.count(NodeRole::Hole), o.orphans ? ", " + std::to_string(o.orphans) + " orphans kept as holes" : std::string(), seconds);
+}
+
 template <int D>
 std::unique_ptr<ConnectivityBackend> connect_overset(OversetCase& c, const DualMesh<D>& mesh, IncompressibleFlow<D>& flow) {
-  if (!c.backend.record_dir.empty()) std::filesystem::create_directories(c.backend.record_dir);
-  std::unique_ptr<ConnectivityBackend> backend;
+  std::unique_ptr<ConnectivityBackend> backend = open_backend(c);
   try {
-    backend = make_backend(c.backend, c.assembly);
     ConnectivityRequest r;
     for (const std::string& name : c.assembly.objects.names()) r.objects.push_back({name, c.assembly.objects.local(name)});
     const connectivity::DomainConnectivity dci = backend->update(r);
     flow.set_overset(overset_nodes(mesh, dci, c.assembly_file, c.assembly.accept_orphans, c.donors));
   } catch (const ConnectivityLost& e) {
-    throw ConnectivityLost(std::string(e.what()) +
-                     (c.backend.kind == "daemon" ? " (start the daemon first: suggar_like serve " + c.assembly_file + " --run-dir " + c.backend.run_dir +
-                                                       "; scripts/run.sh does; or run with --connectivity inprocess)"
-                                                 : ""));
+    throw ConnectivityLost(e.what() + lost_hint(c));
   }
-  const OversetNodes& o = flow.overset();
-  spdlog::info("overset ({} connectivity, {} donors): {} field nodes, {} receptors, {} holes{}; {:.3f} s", c.backend.kind,
-               c.donors == DonorOrder::Quadratic ? "quadratic" : "linear", o.count(NodeRole::Field), o.count(NodeRole::Receptor),
-               o.count(NodeRole::Hole), o.orphans ? ", " + std::to_string(o.orphans) + " orphans kept as holes" : std::string(), backend->wait_seconds());
+  log_overset(c, flow, backend->wait_seconds());
   return backend;
 }
 
 template std::unique_ptr<ConnectivityBackend> connect_overset<2>(OversetCase&, const DualMesh<2>&, IncompressibleFlow<2>&);
 template std::unique_ptr<ConnectivityBackend> connect_overset<3>(OversetCase&, const DualMesh<3>&, IncompressibleFlow<3>&);
+template void log_overset<2>(const OversetCase&, const IncompressibleFlow<2>&, double);
+template void log_overset<3>(const OversetCase&, const IncompressibleFlow<3>&, double);
 
 }  // namespace towtank::overset

@@ -50,6 +50,14 @@ std::vector<std::array<bool, 6>> overset_sides(const connectivity::Assembly& ass
 // (step 0) and gives it to the flow; logs the node counts and the time it took. The backend is
 // kept for the run's later requests and for the report at its end. ConnectivityLost (with what
 // to do) when the backend gives nothing: no daemon, a missing replay file.
+// The case's backend, connected; ConnectivityLost says what to do (lost_hint) when it cannot be.
+std::unique_ptr<ConnectivityBackend> open_backend(OversetCase& c);
+// What to do when the connectivity is lost: how to start the daemon ("" for the other backends).
+std::string lost_hint(const OversetCase& c);
+// The node counts of the flow's connectivity, and how long it took.
+template <int D>
+void log_overset(const OversetCase& c, const IncompressibleFlow<D>& flow, double seconds);
+
 template <int D>
 std::unique_ptr<ConnectivityBackend> connect_overset(OversetCase& c, const DualMesh<D>& mesh, IncompressibleFlow<D>& flow);
 
