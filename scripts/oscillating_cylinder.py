@@ -12,10 +12,11 @@ and U_max, so A omega = 1) in fluid at rest. From OUTPUT/forces.csv and OUTPUT/p
   * OUTPUT/profiles.csv (x,phase_deg,y,u,v): u and v along the vertical lines x = -0.6, 0, 0.6,
     1.2 at the phase angles 180, 210, 330 degrees (omega t) of the last full period (NaN where
     the cylinder covers a probe);
-  * OUTPUT/forces_fit.csv (t_over_T,cx,morison) for plots.
+  * OUTPUT/forces_fit.csv (t_over_T,cx,morison) and OUTPUT/profile_<phase>.dat (gnuplot blocks,
+    one per line x: y u v) for plots.
 
 Usage: oscillating_cylinder.py OUTPUT [--period 5] [--from 2]
-Prints `name value` lines (scripts/validate.sh reads them).
+Prints `name = value` lines (scripts/validate.sh reads them).
 """
 import argparse
 import csv
@@ -66,12 +67,12 @@ def main():
     fit = [c_d * a + c_a * b for a, b in basis]
     span = max(cx[k] for k in window) - min(cx[k] for k in window)
     rms = math.sqrt(sum((cx[k] - fit[k]) ** 2 for k in window) / len(window)) / span
-    print(f"periods {args.first:g} to {last:g} (t = {args.first * T:g} to {last * T:g})")
-    print(f"cx_max {max(cx[k] for k in window):.4f}")
-    print(f"cx_min {min(cx[k] for k in window):.4f}")
-    print(f"C_D {c_d:.4f}")
-    print(f"C_a {c_a:.4f}")
-    print(f"morison_rms_residual {rms:.4f}")
+    print(f"# periods {args.first:g} to {last:g} (t = {args.first * T:g} to {last * T:g})")
+    print(f"cx_max = {max(cx[k] for k in window):.4f}")
+    print(f"cx_min = {min(cx[k] for k in window):.4f}")
+    print(f"C_D = {c_d:.4f}")
+    print(f"C_a = {c_a:.4f}")
+    print(f"morison_rms_residual = {rms:.4f}")
     with open(os.path.join(args.output, "forces_fit.csv"), "w") as f:
         f.write("t_over_T,cx,morison\n")
         for s, c, m in zip(t, cx, fit):
@@ -82,16 +83,28 @@ def main():
     names = [k[:-2] for k in probes[0] if k.endswith("_u")]
     count = 1 + max(int(n.split("_y")[1]) for n in names)
     start = (last - 1) * T
+    rows = []
+    for phase in (180, 210, 330):
+        when = start + phase / 360 * T
+        row = probes[min(range(len(tp)), key=lambda k: abs(tp[k] - when))]
+        for name in names:
+            line, index = name.split("_y")
+            x = -float(line[2:]) if line.startswith("xm") else float(line[1:])
+            y = -1.2 + 2.4 * int(index) / (count - 1)
+            rows.append((x, phase, y, float(row[name + "_u"]), float(row[name + "_v"])))
     with open(os.path.join(args.output, "profiles.csv"), "w") as f:
         f.write("x,phase_deg,y,u,v\n")
-        for phase in (180, 210, 330):
-            when = start + phase / 360 * T
-            row = probes[min(range(len(tp)), key=lambda k: abs(tp[k] - when))]
-            for name in names:
-                line, index = name.split("_y")
-                x = -float(line[2:]) if line.startswith("xm") else float(line[1:])
-                y = -1.2 + 2.4 * int(index) / (count - 1)
-                f.write(f"{x:g},{phase},{y:.4f},{float(row[name + '_u']):.6g},{float(row[name + '_v']):.6g}\n")
+        for x, phase, y, u, v in rows:
+            f.write(f"{x:g},{phase},{y:.4f},{u:.6g},{v:.6g}\n")
+    # The same for gnuplot: one file per phase, one block (index 0..3) per line x.
+    for phase in (180, 210, 330):
+        with open(os.path.join(args.output, f"profile_{phase}.dat"), "w") as f:
+            for x in (-0.6, 0.0, 0.6, 1.2):
+                f.write(f"# x = {x:g}: y u v\n")
+                for xx, ph, y, u, v in rows:
+                    if ph == phase and abs(xx - x) < 1e-9:
+                        f.write(f"{y:.4f} {u:.6g} {v:.6g}\n")
+                f.write("\n\n")
 
 
 if __name__ == "__main__":

@@ -7,6 +7,8 @@
 #   scripts/validate.sh dfg_2d2       DFG 2D-2 (Re 100, periodic) on three five-block grids
 #   scripts/validate.sh cylinder_overset   DFG 2D-1 on three overset grids (an O-grid on a Cartesian
 #                                     channel grid), against the benchmark and the five-block grids
+#   scripts/validate.sh oscillating_cylinder   a cylinder oscillating in fluid at rest (Duetsch et al.
+#                                     1998, Re 100, KC 5) on moving overset grids, three grid sets
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
 #                                     far field at 20 D as their domain (RADIUS=50: at 50 D)
 #   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding), far field at 50 D (RADIUS=25: 25 D)
@@ -185,6 +187,58 @@ cylinder_overset() {
   done
   dfg_2d1_plot "$out" cylinder_overset 'DFG 2D-1 (Re = 20) on overset grids (an O-grid on a Cartesian channel grid): towtank on three grids' \
     'grid (points around the cylinder)' "('65' 1, '129' 2, '257' 3)" overset validation/dfg_2d1
+}
+
+# The in-line oscillating cylinder (Duetsch et al. 1998, Re 100, KC 5) on three sets of overset
+# grids (refinement ratio 2 in space and time), five periods each, the connectivity in process:
+# in-line force (Morison C_D, C_a), velocity profiles at phases 180, 210, 330 degrees, their
+# grid convergence. LEVELS="1 2" runs some of the grids (all three by default).
+oscillating_cylinder() {
+  local out=validation/oscillating_cylinder src=cases/oscillating_cylinder steps=(0.02 0.01 0.005)
+  local ogrid=("ni: 21, nj: 65, nk: 1, wall_spacing: 0.02" "ni: 41, nj: 129, nk: 1, wall_spacing: 0.01" "ni: 81, nj: 257, nk: 1, wall_spacing: 0.005")
+  local boxes=("ni: 51, nj: 38" "ni: 101, nj: 76" "ni: 201, nj: 151")
+  for g in ${LEVELS:-1 2 3}; do
+    mkdir -p "$out/g$g"
+    sed -e "/kind: cylinder_ogrid/s|ni: .*, wall_spacing: [0-9.]*|${ogrid[$((g - 1))]}|" \
+        -e "/kind: box/s|ni: [0-9]*, nj: [0-9]*|${boxes[$((g - 1))]}|" "$src/assembly.yaml" >"$out/g$g/assembly.yaml"
+    sed -e "s|^  step: .*|  step: ${steps[$((g - 1))]}|" -e "s|^  connectivity: daemon|  connectivity: inprocess|" "$src/case.yaml" >"$out/g$g/case.yaml"
+    echo "== oscillating_cylinder grid $g: $(grep -o 'ni: [0-9]*, nj: [0-9]*' "$out/g$g/assembly.yaml" | tr '\n' ' ')dt ${steps[$((g - 1))]}"
+    [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/g$g/case.yaml" --output "$out/g$g" | grep -E "overset \(|connectivity:|flow step" | tail -n 3
+    /usr/bin/python3 scripts/oscillating_cylinder.py "$out/g$g" --from 2 >"$out/g$g/figures.txt"
+  done
+  local finest
+  finest=$(for g in 3 2 1; do [ -f "$out/g$g/profiles.csv" ] && echo "$g" && break; done)
+  {
+    echo "# oscillating cylinder, Re 100, KC 5: grids g1 g2 g3 (65, 129, 257 around; dt 0.02, 0.01, 0.005), periods 2-5"
+    for g in 1 2 3; do [ -f "$out/g$g/figures.txt" ] && sed "s/^/g$g: /" "$out/g$g/figures.txt"; done
+    if [ -f "$out/g3/figures.txt" ]; then
+      echo "# order, extrapolated value, GCI of the fine grid"
+      for q in cx_max cx_min C_D C_a; do converge "$out" "$q"; done
+    fi
+  } | tee "$out/summary.txt"
+  # The force history of every grid run; u and v along x = -0.6, 0, 0.6, 1.2 at the three phase
+  # angles on the finest grid run.
+  gnuplot <<GP
+set terminal pngcairo size 1300,1000
+set output '$out/oscillating_cylinder.png'
+set datafile separator ','
+set multiplot title 'In-line oscillating cylinder, Re = 100, KC = 5 (the setup of Duetsch et al. 1998): towtank on moving overset grids'
+set grid
+set origin 0, 0.62; set size 1, 0.34
+set key outside right
+set xlabel 't / T'; set ylabel 'in-line force c_x'; set yrange [-6:6]
+plot for [g=1:3] '$out/g'.g.'/forces_fit.csv' using 1:2 with lines lw 2 title 'grid '.g, '$out/g$finest/forces_fit.csv' using 1:3 with lines dt 2 lw 2 title 'Morison fit (grid $finest)'
+set yrange [-1.2:1.2]; set key inside top left font ',8'
+do for [c=1:2] { do for [k=1:3] {
+  phase = word('180 210 330', k)
+  set origin (k - 1) / 3.0, 0.62 - c * 0.31; set size 1 / 3.0, 0.3
+  set xlabel (c == 1 ? 'u' : 'v') . ' at phase ' . phase . ' deg (grid $finest)'; set ylabel 'y / D'
+  set datafile separator whitespace
+  plot for [i=0:3] '$out/g$finest/profile_'.phase.'.dat' index i using (column(1 + c)):1 with lines lw 2 title 'x = '.word('-0.6 0 0.6 1.2', i + 1)
+} }
+unset multiplot
+GP
+  echo "plot: $out/oscillating_cylinder.png"
 }
 
 # The three O-grids of the unbounded cylinder (65, 129, 257 points around, first wall cell 0.02,
@@ -384,6 +438,7 @@ case "$name" in
   cavity) cavity ;;
   dfg_2d1) dfg_2d1 ;;
   cylinder_overset) cylinder_overset ;;
+  oscillating_cylinder) oscillating_cylinder ;;
   dfg_2d2) dfg_2d2 ;;
   cylinder) cylinder ;;
   cylinder_shedding) cylinder_shedding ;;
@@ -391,5 +446,5 @@ case "$name" in
   sphere) sphere ;;
   mms3d) mms3d ;;
   mms2d) mms2d ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
 esac

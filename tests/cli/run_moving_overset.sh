@@ -71,19 +71,31 @@ run "$towtank" run "$dir/case.yaml" --output "$dir/replay" --connectivity replay
 check "from the replay: exit 0" rc 0
 check "from the replay: the same forces, byte for byte" cmp "$dir/inprocess/forces.csv" "$dir/replay/forces.csv"
 
+# same_forces A B TOL: every row's columns 3-6 agree to TOL of the force's size
+same_forces() {
+  paste -d, "$1" "$2" | awk -F, -v tol="$3" 'NR > 1 {
+    n = NF / 2; size = sqrt($3 * $3 + $4 * $4) + sqrt($5 * $5 + $6 * $6)
+    for (k = 3; k <= 6; ++k) { d = $k - $(k + n); if (d < 0) d = -d; if (d > worst) worst = d; if (d > tol * size) bad = 1 }
+  } END { printf "largest difference %.3g\n", worst > "/dev/stderr"; exit bad }'
+}
+# Restart: half the run with a checkpoint, then the rest from it, into the same folder. The
+# placements are recomputed from the motions at the checkpoint's time: the forces are those of
+# the run that was not interrupted to round-off (the lift, 1e-7 here, differs in its tenth digit).
+sed 's/time: {step: 0.05, end: 1.5}/time: {step: 0.05, end: 0.75}/' "$dir/case.yaml" >"$dir/half.yaml"
+run "$towtank" run "$dir/half.yaml" --output "$dir/restarted" --connectivity inprocess --checkpoint-every 15
+check "the first half with a checkpoint: exit 0" rc 0
+run "$towtank" run "$dir/case.yaml" --output "$dir/restarted" --connectivity inprocess --restart "$dir/restarted/checkpoint.h5"
+check "the second half from the checkpoint: exit 0" rc 0
+check "restarted: the forces of the run that was not interrupted (1e-12 of their size)" same_forces "$dir/inprocess/forces.csv" "$dir/restarted/forces.csv" 1e-12
+check "restarted: overset.csv continues" test "$(wc -l <"$dir/restarted/overset.csv")" = 31
+
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
 sed 's/solver: {progress_every: 10, vtk_every: 10}/solver: {progress_every: 10, momentum_tolerance: 1.0e-12, pressure_tolerance: 1.0e-12}/' "$dir/case.yaml" >"$dir/tight.yaml"
 run "$towtank" run "$dir/tight.yaml" --output "$dir/one_rank" --connectivity inprocess
 check "tight tolerances, one rank: exit 0" rc 0
 run mpirun -np 2 --oversubscribe "$towtank" run "$dir/tight.yaml" --output "$dir/two_ranks" --connectivity inprocess
 check "two ranks: exit 0" rc 0
-same_forces() {  # the last rows' columns 3-6 agree to 1e-9 of the force's size
-  paste -d, <(tail -n 1 "$1") <(tail -n 1 "$2") | awk -F, '{
-    n = NF / 2; size = sqrt($3 * $3 + $4 * $4) + sqrt($5 * $5 + $6 * $6); worst = 0
-    for (k = 3; k <= 6; ++k) { d = $k - $(k + n); if (d < 0) d = -d; if (d > worst) worst = d }
-    printf "largest difference %.3g of %.6g\n", worst, size > "/dev/stderr"; exit !(worst <= 1e-9 * size) }'
-}
-check "two ranks: the same forces as one rank" same_forces "$dir/one_rank/forces.csv" "$dir/two_ranks/forces.csv"
+check "two ranks: the same forces as one rank (1e-9 of their size)" same_forces "$dir/one_rank/forces.csv" "$dir/two_ranks/forces.csv" 1e-9
 
 bad() {  # bad NAME EXPECTED: $dir/bad.yaml must be refused saying EXPECTED
   run "$towtank" run "$dir/bad.yaml" --output "$dir/bad_out" --connectivity inprocess
