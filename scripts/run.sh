@@ -18,6 +18,10 @@
 #   scripts/run.sh cases/overset_child_parent_2d --steps 100 --carrier shm
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The daemon and the solver take turns on the cores: OpenMP threads that spin while they wait
+# (libgomp's default) slow the other process down (the coarse oscillating cylinder: the
+# connectivity 8.5 ms a request instead of 1.7 ms).
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 BUILD_DIR=${BUILD_DIR:-build}
 case_arg=${1:-cases/oscillating_cylinder/coarse.yaml}
 

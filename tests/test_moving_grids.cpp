@@ -266,3 +266,55 @@ TEST_CASE("Couette flow seen by a turning patch: second order in time", "[moving
   INFO("largest velocity errors " << coarse.first << " (dt 0.04), " << fine.first << " (dt 0.02)");
   CHECK(std::log2(coarse.first / fine.first) >= 1.8);
 }
+
+// The same in space: a box patch (9^3 points, half-width 0.35, turned) over a background box
+// (15 x 11 x 11) turns about a tilted axis and moves; 30 steps. The dual faces are made of
+// non-planar quadrilaterals (triangulated), whose exact first moments keep sum_f G_f = 0.
+TEST_CASE("uniform flow through a moving, turning assembly in space stays uniform", "[moving]") {
+  Assembly a;
+  a.source = "moving_patch_3d";
+  a.objects = ObjectHierarchy::from_parents({{"patch", ""}});
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  AssemblyGrid p;
+  p.entry = "patch", p.object = "patch", p.motion = MotionClass::Object;
+  p.block = block_of("patch", 9, 9, 9, [&](int i, int j, int k) {
+    const Eigen::Vector3d x(0.35 * (-1 + i / 4.0), 0.35 * (-1 + j / 4.0), 0.35 * (-1 + k / 4.0));
+    return Eigen::Vector3d(Eigen::Vector3d(1.4, 1, 1) + turn * x);
+  });
+  for (std::size_t f = 0; f < 6; ++f) p.faces[f] = FaceKind::Overset;
+  AssemblyGrid bg;
+  bg.entry = "background";
+  bg.block = block_of("background", 15, 11, 11, [](int i, int j, int k) { return Eigen::Vector3d(0.2 * i, 0.2 * j, 0.2 * k); });
+  for (std::size_t f = 0; f < 6; ++f) bg.faces[f] = FaceKind::FarField;
+  a.grids = {p, bg};
+  const auto blocks = overset::assembly_blocks(a);
+  DualMesh3d mesh(blocks.blocks, {}, blocks.groups);
+  const Eigen::Vector3d u(1.0, 0.25, -0.2);
+  std::vector<BoundaryCondition3d> bc(12, BoundaryCondition3d::overset());
+  bc[6] = bc[8] = bc[11] = BoundaryCondition3d::inlet(u);  // imin, jmin, kmax: the stream enters
+  bc[7] = bc[9] = bc[10] = BoundaryCondition3d::outlet(0);
+  FlowOptions o;
+  o.reynolds = 100, o.time_step = 0.02;
+  IncompressibleFlow3d flow(mesh, bc, o);
+  for (int c = 0; c < 3; ++c) std::fill(flow.velocity(c).begin(), flow.velocity(c).end(), u[c]);
+  Assembly engine_assembly = a;
+  auto backend = overset::make_backend({"inprocess"}, engine_assembly);
+  auto motion = [](double t) {
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7 * std::sin(2 * t), Eigen::Vector3d(0.3, -1, 0.5).normalized()).toRotationMatrix();
+    return std::vector<protocol::ObjectPlacement>{
+        {"patch", RigidTransform::translation_by({0.15 * std::sin(1.5 * t), 0.05 * (1 - std::cos(t)), 0.05 * std::sin(t)}) *
+                      RigidTransform::rotation_about(r, {1.4, 1, 1})}};
+  };
+  overset::MovingOverset<3> loop(a, blocks.groups, mesh, flow, *backend, motion);
+  std::size_t holes = 0;
+  for (int n = 0; n < 30; ++n) holes = std::max(holes, loop.step().holes);
+  double error = 0, pressure = 0;
+  for (std::size_t k = 0; k < mesh.nodes(); ++k) {
+    error = std::max(error, (flow.velocity_at(k) - u).norm());
+    pressure = std::max(pressure, std::abs(flow.p()[k]));
+  }
+  INFO("velocity error " << error << ", pressure " << pressure << ", holes " << holes);
+  CHECK(holes > 0);
+  CHECK(error <= 1e-10);
+  CHECK(pressure <= 1e-10);
+}

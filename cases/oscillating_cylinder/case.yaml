@@ -14,6 +14,7 @@ case:
 overset:
   assembly: assembly.yaml
   connectivity: daemon
+  carrier: shm       # the DCI in shared memory: 0.3 ms a request instead of 4.4 ms as an HDF5 file
 
 flow:
   reynolds: 100

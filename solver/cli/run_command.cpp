@@ -365,7 +365,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
     overset::log_overset(*grid.overset, flow, connectivity->wait_seconds());
     if (root && !a.restart.empty()) truncate_history(r.output / "overset.csv", double(first - 1));
     if (root) overset_csv.open(r.output / "overset.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
-    if (root && a.restart.empty()) overset_csv << "step,time,receptors,holes,uncovered,covered,connectivity_seconds,fill_iterations\n";
+    if (root && a.restart.empty()) overset_csv << "step,time,receptors,holes,uncovered,covered,connectivity_seconds\n";
   }
   std::ofstream history;
   if (root) history.open(r.output / "residuals.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
@@ -421,7 +421,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
         if (!probes.empty()) probes.relocate(flow.overset().count(NodeRole::Hole) ? &flow.overset().role : nullptr);
         if (root)
           overset_csv << n << "," << m.flow.time << "," << m.receptors << "," << m.holes << "," << m.roles.uncovered << "," << m.roles.covered << ","
-                      << m.connectivity_seconds << "," << m.flow.fill_iterations << "\n";
+                      << m.connectivity_seconds << "\n";
       } else {
         auto t = r.timers.scope("flow step");
         s = flow.step();
@@ -504,7 +504,9 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
     const int cx = D == 2 ? 7 : 9;
     std::vector<PlotSeries> coefficients{{cx, "cx"}, {cx + 1, "cy"}};
     if (D == 3) coefficients.push_back({cx + 2, "cz"});
-    if (plot_csv(r.output / "forces.csv", r.output / "forces.png", "wall force coefficients", "t", "coefficient", coefficients, 2))
+    // The first 5 % of the steps left out: an impulsive start's spike would set the scale.
+    if (plot_csv(r.output / "forces.csv", r.output / "forces.png", "wall force coefficients (from step " + std::to_string(n / 20 + 1) + ")", "t",
+                 "coefficient", coefficients, 2, n / 20))
       spdlog::info("force history: {} (plot {})", (r.output / "forces.csv").string(), (r.output / "forces.png").string());
   }
   spdlog::info("fields for ParaView: {}; residual history: {}", (r.output / "fields.pvd").string(), (r.output / "residuals.csv").string());

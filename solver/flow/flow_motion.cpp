@@ -2,7 +2,9 @@
 // the grid fluxes of rigidly moving blocks (Eqs. 57-58), and the Laplace fill of the hole points
 // (Eq. 56). Convection with the relative flux F_f - G_f is in incompressible_flow.cpp
 // (assemble_momentum), the moving walls in flow_boundaries.cpp.
+#include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <stdexcept>
 
 #include "shared/error.hpp"
 #include "solver/flow/incompressible_flow.hpp"
@@ -96,53 +98,48 @@ void IncompressibleFlow<D>::move_grids(std::vector<GridVelocity> per_block, std:
 // with the values of the points that are not holes as Dirichlet data and zero gradient on the
 // domain's boundary (no boundary term). Row of hole k: sum_f alpha_f (phi_k - phi_m) over its
 // faces, plus 1e-6 of that diagonal times (phi_k - its value before), which keeps a hole region
-// with no other point next to it (nothing to take values from) where it was. Symmetric positive
-// definite (Dirichlet neighbours on the right-hand side): PCG with BoomerAMG.
+// with no other point next to it (nothing to take values from) where it was. The system is over
+// the holes only, symmetric positive definite (Dirichlet neighbours on the right-hand side), and
+// factorised once for all variables (sparse Cholesky). Every rank solves all of it from the
+// gathered fields, so the fill is the same on any number of ranks.
 template <int D>
-int IncompressibleFlow<D>::fill_holes() {
-  const std::size_t lo = part_->first(), hi = part_->last();
-  auto hole = [&](std::size_t k) { return overset_.role[k] == NodeRole::Hole; };
-  std::vector<double> diagonal(hi - lo, 0.0);
-  std::vector<std::vector<std::pair<std::size_t, double>>> off(hi - lo), fixed(hi - lo);
-  for (std::size_t f : local_faces_) {
+void IncompressibleFlow<D>::fill_holes() {
+  const std::size_t n = mesh_.nodes();
+  std::vector<std::size_t> index(n, SparseMatrix::npos), holes;
+  for (std::size_t k = 0; k < n; ++k)
+    if (overset_.role[k] == NodeRole::Hole) index[k] = holes.size(), holes.push_back(k);
+  if (holes.empty()) return;
+  gather_fields();  // collective: the Dirichlet data may be any rank's
+  std::vector<double> diagonal(holes.size(), 0.0);
+  std::vector<Eigen::Triplet<double>> entries;
+  std::vector<std::vector<std::pair<std::size_t, double>>> fixed(holes.size());
+  for (std::size_t f = 0; f < mesh_.faces().size(); ++f) {
     const auto& face = mesh_.faces()[f];
-    const double a = alpha_[f];
     for (auto [k, m] : {std::pair{face.a, face.b}, std::pair{face.b, face.a}}) {
-      if (!part_->owns(k) || !hole(k)) continue;
-      diagonal[k - lo] += a;
-      (hole(m) ? off : fixed)[k - lo].push_back({m, a});
+      if (index[k] == SparseMatrix::npos) continue;
+      diagonal[index[k]] += alpha_[f];
+      if (index[m] != SparseMatrix::npos) entries.emplace_back(static_cast<int>(index[k]), static_cast<int>(index[m]), -alpha_[f]);
+      else fixed[index[k]].push_back({m, alpha_[f]});
     }
   }
   constexpr double kKeep = 1e-6;
-  fill_matrix_.clear();
-  fill_matrix_.reserve(hi - lo);
-  for (std::size_t k = lo; k < hi; ++k) {
-    fill_matrix_.add(static_cast<long>(k), hole(k) ? (1 + kKeep) * diagonal[k - lo] + (diagonal[k - lo] > 0 ? 0.0 : 1.0) : 1.0);
-    for (const auto& [m, a] : off[k - lo]) fill_matrix_.add(static_cast<long>(m), -a);
-    fill_matrix_.end_row();
-  }
-  if (!fill_solver_) fill_solver_ = std::make_unique<HypreSolver>("hole fill", HypreSolver::Options{HypreSolver::Method::PCG, 1e-10, 200, D == 3 ? 0.5 : 0.25}, comm_);
-  int iterations = 0;
+  for (std::size_t h = 0; h < holes.size(); ++h) entries.emplace_back(static_cast<int>(h), static_cast<int>(h), (1 + kKeep) * diagonal[h]);
+  Eigen::SparseMatrix<double> a(static_cast<long>(holes.size()), static_cast<long>(holes.size()));
+  a.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(a);
+  if (ldlt.info() != Eigen::Success) throw std::runtime_error("the hole fill (Eq. 56): the factorisation failed at step " + std::to_string(steps_ + 1));
   std::vector<std::vector<double>*> variables{&p_};
   for (auto& c : vel_) variables.push_back(&c);
-  for (std::size_t v = 0; v < variables.size(); ++v) {
-    std::vector<double>& phi = *variables[v];
-    std::vector<double> b(hi - lo);
-    for (std::size_t k = lo; k < hi; ++k) {
-      if (!hole(k)) {
-        b[k - lo] = phi[k];
-        continue;
-      }
-      double sum = (kKeep * diagonal[k - lo] + (diagonal[k - lo] > 0 ? 0.0 : 1.0)) * phi[k];
-      for (const auto& [m, a] : fixed[k - lo]) sum += a * phi[m];
-      b[k - lo] = sum;
+  for (std::vector<double>* phi : variables) {
+    Eigen::VectorXd b(static_cast<long>(holes.size()));
+    for (std::size_t h = 0; h < holes.size(); ++h) {
+      double sum = kKeep * diagonal[h] * (*phi)[holes[h]];
+      for (const auto& [m, w] : fixed[h]) sum += w * (*phi)[m];
+      b[static_cast<long>(h)] = sum;
     }
-    std::vector<double> x = owned_part(phi);
-    iterations += solve(*fill_solver_, fill_matrix_, b, x, v == 0, "hole fill").iterations;
-    set_owned_part(phi, x);
-    part_->exchange({&phi});
+    const Eigen::VectorXd x = ldlt.solve(b);
+    for (std::size_t h = 0; h < holes.size(); ++h) (*phi)[holes[h]] = x[static_cast<long>(h)];
   }
-  return iterations;
 }
 
 // This file's members of both instantiations (the class is instantiated in incompressible_flow.cpp).
@@ -150,7 +147,7 @@ int IncompressibleFlow<D>::fill_holes() {
   template IncompressibleFlow<D>::Vector IncompressibleFlow<D>::grid_velocity_at(std::size_t) const;               \
   template void IncompressibleFlow<D>::refresh_geometry();                                                          \
   template void IncompressibleFlow<D>::move_grids(std::vector<GridVelocity>, std::optional<OversetNodes>);         \
-  template int IncompressibleFlow<D>::fill_holes();
+  template void IncompressibleFlow<D>::fill_holes();
 TOWTANK_MOTION_MEMBERS(2)
 TOWTANK_MOTION_MEMBERS(3)
 #undef TOWTANK_MOTION_MEMBERS

@@ -609,7 +609,7 @@ StepReport IncompressibleFlow<D>::step() {
   }
   // Eq. (56): hole points get values, so that those a moving grid uncovers have a past (static
   // grids uncover none: their holes keep their values).
-  if (!block_motion_.empty() && overset_.count(NodeRole::Hole) > 0) report.fill_iterations = fill_holes();
+  if (!block_motion_.empty()) fill_holes();
   vel_prev_ = vel_old_;
   vel_old_ = vel_;
   flux_prev_ = flux_n;

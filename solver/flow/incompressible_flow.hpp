@@ -127,7 +127,6 @@ struct StepReport {
   int momentum_iterations = 0;
   int pressure_iterations = 0;
   int correctors = 0;          // PISO corrections done (over all outer iterations)
-  int fill_iterations = 0;     // of the hole points' Laplace fill (Eq. 56), all variables
 };
 
 // Nodes whose role changed with a new connectivity (moving grids).
@@ -231,7 +230,7 @@ class IncompressibleFlow {
   double grid_flux(std::size_t f) const { return grid_flux_.empty() ? 0.0 : grid_flux_[f]; }
   double grid_flux_b(std::size_t e) const { return grid_flux_b_.empty() ? 0.0 : grid_flux_b_[e]; }
   void refresh_geometry();  // after the mesh moved: the copies of its geometry
-  int fill_holes();         // Eq. (56) at the hole points, every variable; returns the iterations
+  void fill_holes();        // Eq. (56) at the hole points, every variable (collective)
   void check_finite(int outer) const;
   // (name, field) of everything save() writes, for a const or a mutable solver.
   template <class Self>
@@ -319,8 +318,6 @@ class IncompressibleFlow {
   std::vector<GridVelocity> block_motion_;
   std::vector<double> grid_flux_, grid_flux_b_;
   RoleChanges role_changes_;
-  SparseMatrix fill_matrix_;
-  std::unique_ptr<HypreSolver> fill_solver_;
 };
 
 using IncompressibleFlow2d = IncompressibleFlow<2>;
