@@ -47,6 +47,7 @@ target_sources(towtank_solver PRIVATE
   flow/flow_boundaries.cpp
   flow/flow_overset.cpp
   flow/flow_motion.cpp
+  flow/flow_checkpoint.cpp
   flow/wall_forces.cpp
   flow/point_probes.cpp
   flow/flow_case.cpp

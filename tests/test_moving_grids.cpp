@@ -318,3 +318,60 @@ TEST_CASE("uniform flow through a moving, turning assembly in space stays unifor
   CHECK(error <= 1e-10);
   CHECK(pressure <= 1e-10);
 }
+
+// A hybrid grid follows only its chosen degrees of freedom: a refinement box that follows the
+// surge of the object whose patch surges, sways and yaws moves along x only, and uniform flow
+// through the three grids (patch in refinement box in background) stays uniform.
+TEST_CASE("a hybrid grid follows only its degrees of freedom; the flow through it stays uniform", "[moving]") {
+  Assembly a;
+  a.source = "hybrid_refinement";
+  a.objects = ObjectHierarchy::from_parents({{"body", ""}});
+  a.reference_points["body"] = Eigen::Vector3d(1.8, 1, 0);
+  AssemblyGrid p;
+  p.entry = "patch", p.object = "body", p.motion = MotionClass::Object;
+  p.block = block_of("patch", 13, 13, 1, [](int i, int j, int) {
+    const double x = 0.25 * (-1 + i / 6.0), y = 0.25 * (-1 + j / 6.0), c = std::cos(0.5), s = std::sin(0.5);
+    return Eigen::Vector3d(1.8 + c * x - s * y, 1 + s * x + c * y, 0);
+  });
+  AssemblyGrid r;
+  r.entry = "refinement", r.object = "body", r.motion = MotionClass::Hybrid;
+  r.follows = {true, false, false, false, false, false};  // surge only
+  r.block = block_of("refinement", 33, 25, 1, [](int i, int j, int) { return Eigen::Vector3d(1.0 + 0.05 * i, 0.4 + 0.05 * j, 0); });
+  AssemblyGrid bg;
+  bg.entry = "background";
+  bg.block = block_of("background", 41, 21, 1, [](int i, int j, int) { return Eigen::Vector3d(0.1 * i, 0.1 * j, 0); });
+  for (int f = 0; f < 4; ++f) {
+    p.faces[static_cast<std::size_t>(f)] = r.faces[static_cast<std::size_t>(f)] = FaceKind::Overset;
+    bg.faces[static_cast<std::size_t>(f)] = FaceKind::FarField;
+  }
+  a.grids = {p, r, bg};
+  const auto blocks = overset::assembly_blocks(a);
+  DualMesh2d mesh(blocks.blocks, {}, blocks.groups);
+  const Eigen::Vector2d u(1.0, -0.3);
+  std::vector<BoundaryCondition2d> bc(12, BoundaryCondition2d::overset());
+  bc[8] = bc[11] = BoundaryCondition2d::inlet(u);  // background imin, jmax
+  bc[9] = bc[10] = BoundaryCondition2d::outlet(0);
+  FlowOptions o;
+  o.reynolds = 100, o.time_step = 0.02;
+  IncompressibleFlow2d flow(mesh, bc, o);
+  std::fill(flow.u().begin(), flow.u().end(), u.x());
+  std::fill(flow.v().begin(), flow.v().end(), u.y());
+  Assembly engine_assembly = a;
+  auto backend = overset::make_backend({"inprocess"}, engine_assembly);
+  auto surge = [](double t) { return 0.3 * std::sin(t); };
+  auto motion = [&](double t) {
+    const Eigen::Matrix3d yaw = Eigen::AngleAxisd(0.5 * std::sin(t), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return std::vector<protocol::ObjectPlacement>{
+        {"body", RigidTransform::translation_by({surge(t), 0.1 * std::sin(2 * t), 0}) * RigidTransform::rotation_about(yaw, {1.8, 1, 0})}};
+  };
+  overset::MovingOverset<2> loop(a, blocks.groups, mesh, flow, *backend, motion);
+  for (int n = 0; n < 50; ++n) loop.step();
+  const RigidTransform& placed = mesh.placement(1);
+  CHECK((placed.translation - Eigen::Vector3d(surge(flow.time()), 0, 0)).norm() < 1e-12);
+  CHECK(placed.rotation.isIdentity(1e-12));
+  CHECK((mesh.placement(0).translation - motion(flow.time())[0].local.translation).norm() < 1e-12);
+  double error = 0;
+  for (std::size_t k = 0; k < mesh.nodes(); ++k) error = std::max(error, (flow.velocity_at(k) - u).norm());
+  INFO("velocity error " << error);
+  CHECK(error <= 1e-10);
+}
