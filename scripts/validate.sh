@@ -9,6 +9,8 @@
 #                                     channel grid), against the benchmark and the five-block grids
 #   scripts/validate.sh oscillating_cylinder   a cylinder oscillating in fluid at rest (Duetsch et al.
 #                                     1998, Re 100, KC 5) on moving overset grids, three grid sets
+#   scripts/validate.sh translating_sphere   a sphere moving through fluid at rest (3D, moving overset
+#                                     grids, a hybrid refinement box) against the fixed sphere in a stream
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
 #                                     far field at 20 D as their domain (RADIUS=50: at 50 D)
 #   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding), far field at 50 D (RADIUS=25: 25 D)
@@ -241,6 +243,42 @@ GP
   echo "plot: $out/oscillating_cylinder.png"
 }
 
+# A sphere moving at constant speed through fluid at rest (Re 100) and the same sphere at rest in
+# a uniform stream, on the same near-body overset grids (cases/translating_sphere, coarse): the
+# drag histories against each other (the same flow seen from two frames) and the translating
+# sphere's drag at the end against Johnson & Patel (1999), C_D = 1.087.
+translating_sphere() {
+  local out=validation/translating_sphere src=cases/translating_sphere
+  mkdir -p "$out"
+  if [ "${REUSE:-0}" != 1 ]; then
+    "$towtank" run "$src/case.yaml" --output "$out/moving" --connectivity inprocess | grep -E "connectivity:|flow step" &
+    "$towtank" run "$src/fixed.yaml" --output "$out/fixed" | grep -E "flow step" &
+    wait
+  fi
+  # C_D = cx of each; the moving sphere's drag is +x (it moves to -x), the fixed one's too.
+  paste -d, "$out/moving/forces.csv" "$out/fixed/forces.csv" | awk -F, -v ref=1.087 '
+    NR == 1 { for (k = 1; k <= NF / 2; ++k) if ($k == "cx") c = k; n = NF / 2; next }
+    { t = $2; m = $c; f = $(c + n); if (t >= 2) { d = (m - f) / f; if (d < 0) d = -d; if (d > worst) { worst = d; at = t } } last_m = m; last_f = f; last_t = t }
+    END {
+      printf "t = %g: C_D translating %.4f, fixed %.4f: %+.2f %% (limit 1 %%) %s\n", last_t, last_m, last_f, 100 * (last_m - last_f) / last_f, ((last_m - last_f) / last_f < 0.01 && (last_f - last_m) / last_f < 0.01) ? "PASS" : "MISS"
+      printf "largest difference from t = 2 on: %.2f %% at t = %g\n", 100 * worst, at
+      printf "C_D translating against Johnson & Patel 1.087: %+.2f %% (limit 3 %%) %s\n", 100 * (last_m - ref) / ref, ((last_m - ref) / ref < 0.03 && (ref - last_m) / ref < 0.03) ? "PASS" : "MISS"
+    }' | tee "$out/summary.txt"
+  gnuplot <<GP
+set terminal pngcairo size 1000,550
+set output '$out/translating_sphere.png'
+set datafile separator ','
+set key autotitle columnhead
+set grid
+set title 'Sphere, Re = 100: moving at U through fluid at rest, and at rest in a stream U (towtank, the same overset grids)'
+set xlabel 't U / D'; set ylabel 'C_D'; set yrange [0.8:2]
+plot '$out/moving/forces.csv' using 2:9 with lines lw 2 title 'translating sphere (moving grids)', \
+     '$out/fixed/forces.csv' using 2:9 with lines lw 2 dt 2 title 'fixed sphere in a stream', \
+     1.087 with lines lc rgb 'black' dt 3 title 'Johnson & Patel (1999), steady'
+GP
+  echo "plot: $out/translating_sphere.png"
+}
+
 # The three O-grids of the unbounded cylinder (65, 129, 257 points around, first wall cell 0.02,
 # 0.01, 0.005 D) to the far field at RADIUS, with N1 N2 N3 points from the wall outwards.
 ogrids() {
@@ -439,6 +477,7 @@ case "$name" in
   dfg_2d1) dfg_2d1 ;;
   cylinder_overset) cylinder_overset ;;
   oscillating_cylinder) oscillating_cylinder ;;
+  translating_sphere) translating_sphere ;;
   dfg_2d2) dfg_2d2 ;;
   cylinder) cylinder ;;
   cylinder_shedding) cylinder_shedding ;;
@@ -446,5 +485,5 @@ case "$name" in
   sphere) sphere ;;
   mms3d) mms3d ;;
   mms2d) mms2d ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
 esac

@@ -18,6 +18,12 @@ void IncompressibleFlow<D>::set_overset(OversetNodes nodes) {
                        " is a field point of the connectivity, so nothing gives its values. Its grid must overlap another one there "
                        "(an overset side's points are receptors); or give the side a boundary condition");
   overset_ = std::move(nodes);
+  // 3D overset grids: BoomerAMG's strong threshold back at 0.25 (0.5 suits one grid in 3D). On
+  // the coarse assembly of cases/translating_sphere (a cube-sphere in a refinement box in a
+  // background, 19k nodes, a fifth of them receptors) the sphere's impulsive start took 8
+  // correctors of 500 iterations without converging at 0.5 (and at 0.7), 78 per solve at 0.25;
+  // at rest in a stream the later steps took about the same at either.
+  if constexpr (D == 3) pressure_solver_.set_strong_threshold(overset_.receptors.empty() ? 0.5 : 0.25);
   setup_equations();
 }
 
