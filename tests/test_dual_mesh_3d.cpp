@@ -11,6 +11,7 @@
 
 #include "shared/error.hpp"
 #include "solver/mesh/dual_mesh.hpp"
+#include "test_support.hpp"
 
 using namespace towtank;
 
@@ -25,13 +26,7 @@ Eigen::Vector3d warped(double s, double t, double r) {
           0.7 * r + 0.3 * r * r + 0.06 * std::sin(M_PI * s) * std::sin(M_PI * t)};
 }
 
-StructuredBlock block_of(const std::string& name, int ni, int nj, int nk, const std::function<Eigen::Vector3d(int, int, int)>& at) {
-  StructuredBlock b(name, ni, nj, nk);
-  for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) b.set_point(i, j, k, at(i, j, k));
-  return b;
-}
+using test::block_of;
 
 StructuredBlock whole(const Map3& f, int n, int m, int l) {
   return block_of("whole", n, m, l, [&](int i, int j, int k) { return f(double(i) / (n - 1), double(j) / (m - 1), double(k) / (l - 1)); });

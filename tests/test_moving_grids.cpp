@@ -8,6 +8,7 @@
 
 #include "solver/flow/incompressible_flow.hpp"
 #include "solver/mesh/dual_mesh.hpp"
+#include "test_support.hpp"
 #include "solver/overset/overset_case.hpp"
 #include "solver/overset/overset_motion.hpp"
 
@@ -15,13 +16,7 @@ using namespace towtank;
 
 namespace {
 
-StructuredBlock block_of(const std::string& name, int ni, int nj, int nk, const std::function<Eigen::Vector3d(int, int, int)>& at) {
-  StructuredBlock b(name, ni, nj, nk);
-  for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) b.set_point(i, j, k, at(i, j, k));
-  return b;
-}
+using test::block_of;
 
 StructuredBlock moved(StructuredBlock b, const RigidTransform& t) {
   for (std::size_t n = 0; n < b.point_count(); ++n) {
@@ -119,27 +114,31 @@ namespace {
 
 using namespace towtank::connectivity;
 
-// [0, 3] x [0, 2], 31 x 21, and a square patch of half-width 0.5 (21 x 21, turned by 0.5) at
-// (1.5, 1) that belongs to the object "patch"; the background's points under the patch are
-// holes (overlap minimisation), so moving the patch covers and uncovers them.
-Assembly moving_patch_assembly() {
+// A square patch (n x n points, half-width `half`, turned by 0.5) about `centre` that belongs to
+// the object "patch", over a background of bni x bnj points 0.1 apart from the origin; the
+// background's points under the patch are holes (overlap minimisation), so moving the patch
+// covers and uncovers them.
+Assembly patch_over_background(const std::string& background, int n, double half, const Eigen::Vector2d& centre, int bni, int bnj) {
   Assembly a;
-  a.source = "moving_patch_assembly";
+  a.source = "patch_over_" + background;
   a.objects = ObjectHierarchy::from_parents({{"patch", ""}});
   AssemblyGrid p;
   p.entry = "patch", p.object = "patch", p.motion = MotionClass::Object;
-  p.block = block_of("patch", 21, 21, 1, [](int i, int j, int) {
-    const double x = 0.5 * (-1 + i / 10.0), y = 0.5 * (-1 + j / 10.0), c = std::cos(0.5), s = std::sin(0.5);
-    return Eigen::Vector3d(1.5 + c * x - s * y, 1 + s * x + c * y, 0);
+  p.block = block_of("patch", n, n, 1, [&](int i, int j, int) {
+    const double x = half * (-1 + 2.0 * i / (n - 1)), y = half * (-1 + 2.0 * j / (n - 1)), c = std::cos(0.5), s = std::sin(0.5);
+    return Eigen::Vector3d(centre.x() + c * x - s * y, centre.y() + s * x + c * y, 0);
   });
   for (int f = 0; f < 4; ++f) p.faces[static_cast<std::size_t>(f)] = FaceKind::Overset;
   AssemblyGrid bg;
-  bg.entry = "background";
-  bg.block = block_of("background", 31, 21, 1, [](int i, int j, int) { return Eigen::Vector3d(0.1 * i, 0.1 * j, 0); });
+  bg.entry = background;
+  bg.block = block_of(background, bni, bnj, 1, [](int i, int j, int) { return Eigen::Vector3d(0.1 * i, 0.1 * j, 0); });
   for (int f = 0; f < 4; ++f) bg.faces[static_cast<std::size_t>(f)] = FaceKind::FarField;
   a.grids = {p, bg};
   return a;
 }
+
+// [0, 3] x [0, 2] and a patch of half-width 0.5 (21 x 21) at (1.5, 1).
+Assembly moving_patch_assembly() { return patch_over_background("background", 21, 0.5, {1.5, 1}, 31, 21); }
 
 // The patch turns about its centre and moves on a curve: angle 0.8 sin(2 t), offset
 // (0.2 sin(1.5 t), 0.1 (1 - cos t)).
@@ -196,21 +195,7 @@ namespace {
 // over it by `motion` for 2 time units; the largest velocity error of the points that are not
 // holes, and the largest pressure.
 std::pair<double, double> couette_errors(const overset::ObjectMotion& motion, double dt) {
-  Assembly a;
-  a.source = "couette_with_moving_patch";
-  a.objects = ObjectHierarchy::from_parents({{"patch", ""}});
-  AssemblyGrid p;
-  p.entry = "patch", p.object = "patch", p.motion = MotionClass::Object;
-  p.block = block_of("patch", 13, 13, 1, [](int i, int j, int) {
-    const double x = 0.3 * (-1 + i / 6.0), y = 0.3 * (-1 + j / 6.0), c = std::cos(0.5), s = std::sin(0.5);
-    return Eigen::Vector3d(1.5 + c * x - s * y, 0.5 + s * x + c * y, 0);
-  });
-  for (int f = 0; f < 4; ++f) p.faces[static_cast<std::size_t>(f)] = FaceKind::Overset;
-  AssemblyGrid bg;
-  bg.entry = "channel";
-  bg.block = block_of("channel", 31, 11, 1, [](int i, int j, int) { return Eigen::Vector3d(0.1 * i, 0.1 * j, 0); });
-  for (int f = 0; f < 4; ++f) bg.faces[static_cast<std::size_t>(f)] = FaceKind::FarField;
-  a.grids = {p, bg};
+  const Assembly a = patch_over_background("channel", 13, 0.3, {1.5, 0.5}, 31, 11);
   const auto blocks = overset::assembly_blocks(a);
   DualMesh2d mesh(blocks.blocks, {}, blocks.groups);
   std::vector<BoundaryCondition2d> bc(8, BoundaryCondition2d::overset());

@@ -1,7 +1,9 @@
 #pragma once
 // Helpers shared by the unit tests: small blocks with known coordinates, bytes laid out by hand.
+#include <Eigen/Core>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <string>
 
 #include "shared/structured_block.hpp"
@@ -21,6 +23,15 @@ inline StructuredBlock sample_block(const std::string& name, int ni, int nj, int
     for (std::size_t n = 0; n < ib.size(); ++n) ib[n] = static_cast<int>(n % 3) - 1;  // -1, 0, 1
     b.set_iblank(ib);
   }
+  return b;
+}
+
+// A block whose point (i, j, k) is at(i, j, k).
+inline StructuredBlock block_of(const std::string& name, int ni, int nj, int nk, const std::function<Eigen::Vector3d(int, int, int)>& at) {
+  StructuredBlock b(name, ni, nj, nk);
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) b.set_point(i, j, k, at(i, j, k));
   return b;
 }
 

@@ -71,13 +71,6 @@ run "$towtank" run "$dir/case.yaml" --output "$dir/replay" --connectivity replay
 check "from the replay: exit 0" rc 0
 check "from the replay: the same forces, byte for byte" cmp "$dir/inprocess/forces.csv" "$dir/replay/forces.csv"
 
-# same_forces A B TOL: every row's columns 3-6 agree to TOL of the force's size
-same_forces() {
-  paste -d, "$1" "$2" | awk -F, -v tol="$3" 'NR > 1 {
-    n = NF / 2; size = sqrt($3 * $3 + $4 * $4) + sqrt($5 * $5 + $6 * $6)
-    for (k = 3; k <= 6; ++k) { d = $k - $(k + n); if (d < 0) d = -d; if (d > worst) worst = d; if (d > tol * size) bad = 1 }
-  } END { printf "largest difference %.3g\n", worst > "/dev/stderr"; exit bad }'
-}
 # Restart: half the run with a checkpoint, then the rest from it, into the same folder. The
 # placements are recomputed from the motions at the checkpoint's time: the forces are those of
 # the run that was not interrupted to round-off (the lift, 1e-7 here, differs in its tenth digit).
@@ -97,11 +90,6 @@ run mpirun -np 2 --oversubscribe "$towtank" run "$dir/tight.yaml" --output "$dir
 check "two ranks: exit 0" rc 0
 check "two ranks: the same forces as one rank (1e-9 of their size)" same_forces "$dir/one_rank/forces.csv" "$dir/two_ranks/forces.csv" 1e-9
 
-bad() {  # bad NAME EXPECTED: $dir/bad.yaml must be refused saying EXPECTED
-  run "$towtank" run "$dir/bad.yaml" --output "$dir/bad_out" --connectivity inprocess
-  check "$1: refused (exit 2)" rc 2
-  check "$1: says why" says "$2"
-}
 sed 's/  - name: cylinder$/  - name: rudder/' "$dir/case.yaml" >"$dir/bad.yaml"
 bad "a body that is no object of the assembly" "no object 'rudder' in the assembly"
 sed 's/surge: {mode: prescribed, motion: sinusoid, amplitude: -0.795775, frequency: 1.2566371}/surge: {mode: predicted}/' "$dir/case.yaml" >"$dir/bad.yaml"

@@ -68,13 +68,7 @@ check "tight tolerances, one rank: exit 0" rc 0
 run mpirun -np 2 --oversubscribe "$towtank" run "$dir/tight.yaml" --output "$dir/two_ranks"
 check "two ranks: exit 0" rc 0
 check "two ranks: the nodes are split" says "MPI: 2 ranks"
-same_forces() {  # the last rows' columns 3-6 agree to 1e-9 of the force's size
-  paste -d, <(tail -n 1 "$1") <(tail -n 1 "$2") | awk -F, '{
-    n = NF / 2; size = sqrt($3 * $3 + $4 * $4) + sqrt($5 * $5 + $6 * $6); worst = 0
-    for (k = 3; k <= 6; ++k) { d = $k - $(k + n); if (d < 0) d = -d; if (d > worst) worst = d }
-    printf "largest difference %.3g of %.6g\n", worst, size > "/dev/stderr"; exit !(worst <= 1e-9 * size) }'
-}
-check "two ranks: the same forces as one rank" same_forces "$dir/one_rank/forces.csv" "$dir/two_ranks/forces.csv"
+check "two ranks: the same forces as one rank (1e-9 of their size)" same_forces "$dir/one_rank/forces.csv" "$dir/two_ranks/forces.csv" 1e-9
 
 # No daemon: the run gives up after overset.timeout and says how to start one.
 sed 's/timeout: 20/timeout: 2/' "$dir/case.yaml" >"$dir/no_daemon.yaml"
@@ -83,11 +77,6 @@ check "no daemon: exit 1" rc 1
 check "no daemon: it says how to start one" says "suggar_like serve"
 
 # Bad cases, refused with the file and line before anything runs.
-bad() {  # bad NAME EXPECTED: $dir/bad.yaml must be refused saying EXPECTED
-  run "$towtank" run "$dir/bad.yaml" --output "$dir/bad_out"
-  check "$1: refused (exit 2)" rc 2
-  check "$1: says why" says "$2"
-}
 sed 's/  - {side: channel.imax, type: outlet}/  - {side: channel.imax, type: outlet}\n  - {side: cylinder.imax, type: wall}/' "$dir/case.yaml" >"$dir/bad.yaml"
 bad "a condition on an overset side" "bad.yaml:7"
 bad "a condition on an overset side (what)" "is an overset side of the assembly"
