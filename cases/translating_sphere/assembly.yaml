@@ -5,7 +5,8 @@
 # assembly_fixed.yaml is the same near-body grids around a sphere that stays, in uniform flow.
 # Coarse grids, what the cost of the 3D overset pressure solves allows for now (docs/flow-solver.md,
 # known defect 7): the cube-sphere 9 x 9 points per face, 9 from the wall (first cell 0.01 D); the
-# refinement box h = 0.2 D; the background h = 0.8 D.
+# refinement box h = 0.2 D; the background h = 0.4 D (with 0.8 D, four times the refinement
+# box's, the translating sphere diverged at t = 1.45: known defect 7).
 assembly:
   name: translating_sphere
   description: sphere moving at U = 1 along -x, Re 100; cube-sphere in a surge-following refinement box
@@ -23,5 +24,5 @@ grids:
     generate: {kind: box, x_min: -1.6, x_max: 3.2, y_min: -1.6, y_max: 1.6, z_min: -1.6, z_max: 1.6, ni: 25, nj: 17, nk: 17}
     boundaries: {i_min: overset, i_max: overset, j_min: overset, j_max: overset, k_min: overset, k_max: overset}
   - name: background
-    generate: {kind: box, x_min: -24, x_max: 8, y_min: -5, y_max: 5, z_min: -5, z_max: 5, ni: 41, nj: 14, nk: 14}
+    generate: {kind: box, x_min: -24, x_max: 8, y_min: -5, y_max: 5, z_min: -5, z_max: 5, ni: 81, nj: 27, nk: 27}
     boundaries: {i_min: far_field, i_max: far_field, j_min: far_field, j_max: far_field, k_min: far_field, k_max: far_field}
