@@ -54,6 +54,7 @@ target_sources(towtank_solver PRIVATE
   overset/overset_case.cpp
   overset/overset_motion.cpp
   overset/object_motion.cpp
+  overset/overlapping_walls.cpp
   cli/run_command.cpp
 )
 target_link_libraries(towtank_solver PUBLIC towtank::hypre MPI::MPI_CXX PRIVATE muparser::muparser)

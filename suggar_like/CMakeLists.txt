@@ -11,6 +11,7 @@ add_library(towtank_connectivity STATIC
   assembly_report.cpp
   dci_vtk.cpp
   sphere_in_box.cpp
+  wall_weights.cpp
   assembly_digest.cpp
   daemon.cpp
 )

@@ -195,7 +195,8 @@ BodySurface BodySurface::from_walls(const std::string& object, const std::vector
   if (open > 0)
     throw InputError(where + ": its wall surface does not close: " + std::to_string(open) + (s.planar_ ? " open ends" : " open edges") +
                      ", the first at " + point_text(first_open) +
-                     "; declare the missing wall faces, or the symmetry plane that closes a half body");
+                     "; declare the missing wall faces, or the symmetry plane that closes a half body" +
+                     (grids.size() > 1 ? std::string(" (walls of overlapping grids do not close: such a body cannot cut holes yet, docs/flow-solver.md, Overlapping walls)") : std::string()));
   s.lo_ = s.hi_ = s.vertices_.front();
   for (const auto& v : s.vertices_) {
     s.lo_ = s.lo_.cwiseMin(v);

@@ -76,6 +76,9 @@ ConnectivityEngine::ConnectivityEngine(const Assembly& assembly) : assembly_(ass
       if (assembly_.grids[g].motion != assembly_.grids[wall_grids.front()].motion)
         throw InputError(assembly_.source + ": the wall grids of object '" + object + "' move differently");
     }
+    // A body that bounds every grid cuts no holes: its walls need not close (overlapping patches
+    // of one object alone, their forces weighted by wall_weights).
+    if (std::find(b.bounds.begin(), b.bounds.end(), false) == b.bounds.end()) continue;
     b.surface = BodySurface::from_walls(object.empty() ? std::string("(earth frame)") : object, ptrs, assembly_.source);
     bodies_.push_back(std::move(b));
   }

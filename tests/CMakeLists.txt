@@ -24,6 +24,7 @@ add_executable(unit_tests
   test_flow_3d.cpp
   test_flow_overset.cpp
   test_moving_grids.cpp
+  test_wall_weights.cpp
   test_field_expression.cpp
   test_connectivity_geometry.cpp
   test_connectivity_assembly.cpp

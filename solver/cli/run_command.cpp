@@ -24,6 +24,7 @@
 #include "solver/flow/incompressible_flow.hpp"
 #include "solver/flow/point_probes.hpp"
 #include "solver/flow/wall_forces.hpp"
+#include "solver/overset/overlapping_walls.hpp"
 #include "solver/overset/object_motion.hpp"
 #include "solver/overset/overset_case.hpp"
 #include "solver/overset/overset_motion.hpp"
@@ -376,12 +377,18 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
   // Wall forces and point probes, one row per step (appended to on a restart, like the residuals).
   std::ofstream forces_csv, probes_csv;
   std::vector<bool> walls;
+  overset::OverlappingWalls overlapping;
   double force_scale = 0.5, moment_scale = 0.5;  // 1/2 U0^2 L_ref (A_ref in 3D), and times L_ref for moments
   Vector moment_centre = Vector::Zero();
   const auto mode = a.restart.empty() ? std::ios::trunc : std::ios::app;
   if (c.has("forces")) {
     const config::Section& fs = c.section("forces");
     walls = force_walls(fs, mesh);
+    if (grid.overset) {
+      overlapping = overset::overlapping_walls(grid.overset->assembly, mesh);
+      for (const std::string& face : overlapping.overlapped)
+        spdlog::info("wall {} overlaps an earlier wall of its object: its forces are weighted (each piece of surface counts once)", face);
+    }
     const double l_ref = fs.get_real("reference_length");
     if (D == 2 && fs.has("reference_area")) fs.fail("reference_area", "a 2D force is per unit span: give reference_length only");
     force_scale = 0.5 * (D == 2 ? l_ref : fs.has("reference_area") ? fs.get_real("reference_area") : l_ref * l_ref);
@@ -435,7 +442,8 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
       if (forces_csv.is_open()) {  // rank 0
         std::array<const std::vector<double>*, D> velocity;
         for (int k = 0; k < D; ++k) velocity[static_cast<std::size_t>(k)] = &flow.velocity(k);
-        const WallForce<D> f = wall_force<D>(mesh, velocity, flow.p(), flow_options(c).reynolds, walls, moment_centre);
+        const WallForce<D> f = wall_force<D>(mesh, velocity, flow.p(), flow_options(c).reynolds, walls, moment_centre,
+                                             overlapping.face_weight.empty() ? nullptr : &overlapping.face_weight);
         forces_csv << forces_row<D>(n, s.time, f, force_scale, moment_scale);
       }
       if (probes_csv.is_open()) probes.write_row(probes_csv, n, s.time, sampled_fields(flow));

@@ -36,10 +36,13 @@ using WallForce3d = WallForce<3>;
 
 // `walls[patch]`: whether the patch (2D per block: imin, imax, jmin, jmax, kmin, kmax) is
 // counted. A node shared by two counted patches contributes its area on each.
-// `velocity`: the D components' nodal fields.
+// `velocity`: the D components' nodal fields. `weights`, when given, scales each boundary face
+// (mesh.boundary_faces() order): the share of its area that counts where walls overlap
+// (connectivity::wall_weights; solver/overset/overlapping_walls.hpp).
 template <int D>
 WallForce<D> wall_force(const DualMesh<D>& mesh, const std::array<const std::vector<double>*, D>& velocity, const std::vector<double>& p,
-                        double reynolds, const std::vector<bool>& walls, const typename DualMesh<D>::Vector& moment_centre);
+                        double reynolds, const std::vector<bool>& walls, const typename DualMesh<D>::Vector& moment_centre,
+                        const std::vector<double>* weights = nullptr);
 
 inline WallForce2d wall_force(const DualMesh2d& mesh, const std::vector<double>& u, const std::vector<double>& v, const std::vector<double>& p,
                               double reynolds, const std::vector<bool>& walls, const Eigen::Vector2d& moment_centre) {
