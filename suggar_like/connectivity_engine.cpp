@@ -24,6 +24,19 @@ enum Flag : std::uint8_t {
 };
 
 constexpr int kNearHoleLayers = 4;
+// How far (parametric units, across the donor grid's boundary) a point on its grid's boundary
+// (a wall, the far field) may lie outside its donor cell: a quarter of the donor's first cell (the
+// chords of a concave boundary of radius R with cells of angle a miss it by R a^2 / 8).
+constexpr double kBoundarySlack = 0.25;
+
+// The faces of a grid that bound the domain: not overset, no O-grid seam (a planar grid's k faces
+// are no boundary).
+std::array<bool, 6> physical_faces(const AssemblyGrid& g) {
+  std::array<bool, 6> f{};
+  for (std::size_t k = 0; k < (g.block.is_planar() ? 4u : 6u); ++k) f[k] = g.faces[k] != FaceKind::Overset && g.faces[k] != FaceKind::Seam;
+  if (g.periodic_j()) f[JMin] = f[JMax] = false;
+  return f;
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -60,6 +73,7 @@ ConnectivityEngine::ConnectivityEngine(const Assembly& assembly) : assembly_(ass
     if (g.block.cell_count() >= (std::size_t(1) << 32))
       throw InputError(assembly_.source + ": grid '" + g.block.name() + "' has more than 2^32 cells; split it");
     locators_.push_back(std::make_unique<GridLocator>(g.block, g.periodic_j()));
+    locators_.back()->set_physical_faces(physical_faces(g));
   }
   const std::int64_t grids = std::int64_t(n);
 #pragma omp parallel for schedule(dynamic, 1)
@@ -194,8 +208,13 @@ void ConnectivityEngine::cut_holes(const std::vector<RigidTransform>& t) {
 void ConnectivityEngine::search_grid(std::size_t g, const std::vector<RigidTransform>& t) {
   const StructuredBlock& b = assembly_.grids[g].block;
   GridState& s = *state_[g];
-  const bool needs_cover = assembly_.grids[g].has_face(FaceKind::Overset);
+  // Outside the domain is where no grid is: only an assembly with a grid that has no overset face
+  // (a background, bounding the domain) has an outside; patches that only overlap one another
+  // (a body covered by surface patches) cover the domain together, each point by one grid or more.
+  const bool needs_cover = assembly_.grids[g].has_face(FaceKind::Overset) &&
+                           std::any_of(assembly_.grids.begin(), assembly_.grids.end(), [](const AssemblyGrid& h) { return !h.has_face(FaceKind::Overset); });
   const double ratio = assembly_.finer_ratio;
+  const std::array<bool, 6> physical = physical_faces(assembly_.grids[g]);
   std::vector<RigidTransform> to(assembly_.grids.size());
   const bool has_previous = !s.previous_start.empty();
   std::vector<RigidTransform> previous_to(assembly_.grids.size());
@@ -236,6 +255,10 @@ void ConnectivityEngine::search_grid(std::size_t g, const std::vector<RigidTrans
         const Eigen::Vector3d x = b.point(n);
         const double measure = s.measure[n];
         const bool must = (f & (kMandatory | kNearHole)) != 0;
+        // A point on a boundary of its grid may lie slightly outside another grid's chords of the same
+        // boundary (overlapping patches of a concave surface): its donor cell is taken with slack.
+        const bool on_boundary = (i == 0 && physical[IMin]) || (i == b.ni() - 1 && physical[IMax]) || (j == 0 && physical[JMin]) ||
+                                 (j == b.nj() - 1 && physical[JMax]) || (k == 0 && physical[KMin]) || (k == b.nk() - 1 && physical[KMax]);
         bool covered = false;
         for (int h : s.search_order) {
           const GridLocator& loc = *locators_[h];
@@ -273,7 +296,7 @@ void ConnectivityEngine::search_grid(std::size_t g, const std::vector<RigidTrans
           }
           ++searches;
           double nearest = -1;
-          const auto hit = loc.locate(xh, hint, hint_xi, &nearest);
+          const auto hit = loc.locate(xh, hint, hint_xi, &nearest, on_boundary ? kBoundarySlack : 0.0);
           if (!hit) {
             if (nearest > 0) {
               mine.push_back({n, Candidate{kMiss, std::int16_t(h), std::nextafter(float(nearest), 0.0f), {0, 0, 0}}});

@@ -115,14 +115,27 @@ bool GridLocator::move(IJK& c, const Eigen::Vector3d& xi) const {
   return !(c == before);
 }
 
-std::optional<CellHit> GridLocator::walk(const Eigen::Vector3d& p, IJK c, int max_steps, const Eigen::Vector3d* xi0) const {
+// Inside the unit cell, or outside it by at most `slack` only across physical faces of the block.
+bool GridLocator::inside_with_slack(const IJK& c, const Eigen::Vector3d& xi, double slack) const {
+  const std::array<int, 3> idx{c.i, c.j, c.k};
+  for (int a = 0; a < (planar_ ? 2 : 3); ++a) {
+    const std::size_t u = static_cast<std::size_t>(a);
+    if (xi[a] >= -kInsideTolerance && xi[a] <= 1 + kInsideTolerance) continue;
+    const bool low = xi[a] < 0 && xi[a] >= -slack && idx[u] == 0 && physical_[2 * u];
+    const bool high = xi[a] > 1 && xi[a] <= 1 + slack && idx[u] == cells_[u] - 1 && physical_[2 * u + 1];
+    if (!low && !high) return false;
+  }
+  return true;
+}
+
+std::optional<CellHit> GridLocator::walk(const Eigen::Vector3d& p, IJK c, int max_steps, const Eigen::Vector3d* xi0, double slack) const {
   for (int step = 0; step < max_steps; ++step) {
     Inversion inv = newton_trilinear(corners(c), p, step == 0 ? xi0 : nullptr);
     // Far from the cell the clamped iteration need not converge, but it points the way; near the
     // cell a failed plain iteration (a distorted cell) gets the damped one.
     if (!inv.converged && inside_unit_cell(inv.xi, planar_, 0.1)) inv = invert_trilinear(corners(c), p);
     if (inv.converged && inside_unit_cell(inv.xi, planar_, kInsideTolerance)) return CellHit{c, inv.xi};
-    if (!move(c, inv.xi)) return std::nullopt;
+    if (!move(c, inv.xi)) return slack > 0 && inv.converged && inside_with_slack(c, inv.xi, slack) ? std::optional(CellHit{c, inv.xi}) : std::nullopt;
   }
   return std::nullopt;
 }
@@ -142,11 +155,11 @@ IJK GridLocator::nearest_point(const Eigen::Vector3d& p, double& distance) const
 }
 
 std::optional<CellHit> GridLocator::locate(const Eigen::Vector3d& p, const IJK* hint, const Eigen::Vector3d* hint_xi,
-                                           double* nearest_distance) const {
+                                           double* nearest_distance, double slack) const {
   if (nearest_distance) *nearest_distance = -1;
   if (!in_box(p)) return std::nullopt;
   if (hint != nullptr)
-    if (auto hit = walk(p, *hint, kHintSteps, hint_xi)) return hit;
+    if (auto hit = walk(p, *hint, kHintSteps, hint_xi, slack)) return hit;
   double distance = 0;
   const IJK n = nearest_point(p, distance);
   if (nearest_distance) *nearest_distance = distance;
@@ -158,9 +171,9 @@ std::optional<CellHit> GridLocator::locate(const Eigen::Vector3d& p, const IJK* 
     return IJK{std::clamp(i, 0, cells_[0] - 1), std::clamp(j, 0, cells_[1] - 1), std::clamp(k, 0, cells_[2] - 1)};
   };
   const IJK up = clamp_cell(n.i, n.j, n.k), down = clamp_cell(n.i - 1, n.j - 1, n.k - 1);
-  if (auto hit = walk(p, up, kTreeSteps)) return hit;
+  if (auto hit = walk(p, up, kTreeSteps, nullptr, slack)) return hit;
   if (!(down == up))
-    if (auto hit = walk(p, down, kTreeSteps)) return hit;
+    if (auto hit = walk(p, down, kTreeSteps, nullptr, slack)) return hit;
   return std::nullopt;
 }
 

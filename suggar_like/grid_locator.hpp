@@ -35,8 +35,14 @@ class GridLocator {
   // distance from corner 0 to another corner) lies in no cell: such a
   // query stops after the k-d tree; `nearest_distance`, when given, receives that distance (or -1
   // when the tree was not asked), a lower bound a re-assembly can reuse (it is 1-Lipschitz in p).
+  // `boundary_slack` > 0: a point up to that much (in parametric units) outside a cell across one
+  // of the faces set_physical_faces names is in that cell (its xi a slight extrapolation): a
+  // point on a curved wall that two grids discretise by different chords (overlapping patches of
+  // one surface) lies outside the other grid's chords on a concave wall.
   std::optional<CellHit> locate(const Eigen::Vector3d& p, const IJK* hint = nullptr, const Eigen::Vector3d* hint_xi = nullptr,
-                                double* nearest_distance = nullptr) const;
+                                double* nearest_distance = nullptr, double boundary_slack = 0) const;
+  // The block's faces (i_min .. k_max) that bound the domain (walls): where boundary_slack applies.
+  void set_physical_faces(const std::array<bool, 6>& faces) { physical_ = faces; }
   double max_cell_diameter() const { return max_diameter_; }
 
   CellCorners corners(const IJK& cell) const;
@@ -51,7 +57,8 @@ class GridLocator {
 
  private:
   struct Tree;
-  std::optional<CellHit> walk(const Eigen::Vector3d& p, IJK start, int max_steps, const Eigen::Vector3d* xi0 = nullptr) const;
+  std::optional<CellHit> walk(const Eigen::Vector3d& p, IJK start, int max_steps, const Eigen::Vector3d* xi0 = nullptr, double slack = 0) const;
+  bool inside_with_slack(const IJK& c, const Eigen::Vector3d& xi, double slack) const;
   IJK nearest_point(const Eigen::Vector3d& p, double& distance) const;
   bool move(IJK& c, const Eigen::Vector3d& xi) const;
 
@@ -62,6 +69,7 @@ class GridLocator {
   Eigen::Vector3d box_lo_, box_hi_;
   double min_measure_ = 0;
   double max_diameter_ = 0;
+  std::array<bool, 6> physical_{};
   mutable std::once_flag tree_once_;
   mutable std::unique_ptr<Tree> tree_;
 };

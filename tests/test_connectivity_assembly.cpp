@@ -26,7 +26,7 @@ namespace {
 
 const std::vector<std::string>& shipped() {
   static const std::vector<std::string> c = {"overset_cylinder_2d", "overset_two_bodies_2d", "overset_child_parent_2d",
-                                             "overset_sphere"};
+                                             "overset_sphere", "sphere_buoyancy"};
   return c;
 }
 
@@ -130,7 +130,9 @@ void geometric_check(const Assembly& a, const ConnectivityEngine& e, const Domai
             bool covered = false;
             for (std::size_t h = 0; h < a.grids.size() && !covered; ++h) {
               if (h == g) continue;
-              const auto hit = e.locator(h).locate(d.transforms[h].inverse().apply(x));
+              // With the engine's slack across physical faces: a hole on a concave boundary lies
+              // outside the other grids' chords of it.
+              const auto hit = e.locator(h).locate(d.transforms[h].inverse().apply(x), nullptr, nullptr, nullptr, 0.25);
               if (!hit) continue;
               bool clean = true;
               for (int c = 0; c < (b.is_planar() ? 4 : 8); ++c)
@@ -324,6 +326,27 @@ TEST_CASE("the DCI file keeps everything the engine wrote", "[connectivity]") {
     CHECK(r.receptors[n].weights == d.receptors[n].weights);
   }
   CHECK_THROWS_WITH(read_dci(file), Catch::Contains("no such DCI file"));
+}
+
+TEST_CASE("patches that only overlap one another cover the domain together, curved boundaries included", "[connectivity]") {
+  // sphere_buoyancy: six overlapping cube-sphere patches between two spherical walls, no
+  // background. No point is outside the domain (the centre of each face, which no other patch
+  // covers, is a field point), and the receptors on the walls, which lie outside the other
+  // patches' chords of the concave outer wall, find donors (with a slight extrapolation).
+  const Assembly a = load_assembly(case_file("sphere_buoyancy"));
+  ConnectivityEngine engine(a);
+  const DomainConnectivity d = engine.assemble(grid_transforms(a));
+  CHECK(d.orphans.empty());
+  double lowest = 1;
+  for (const Receptor& r : d.receptors)
+    for (int c = 0; c < 8; ++c) lowest = std::min(lowest, r.weights[c]);
+  CHECK(lowest > -0.02);
+  for (std::size_t g = 0; g < a.grids.size(); ++g) {
+    const StructuredBlock& b = a.grids[g].block;
+    for (int k = 0; k < b.nk(); ++k) CHECK(d.iblank[g][b.index(b.ni() / 2, b.nj() / 2, k)] == 1);
+    // Holes only where two fringes meet at a patch's corners: receptors whose stencil reaches no field point.
+    CHECK(engine.last_stats().grids[g].holes < b.point_count() / 40);
+  }
 }
 
 TEST_CASE("grids that do not overlap give listed orphans", "[connectivity]") {
