@@ -363,8 +363,11 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
     std::fill(value.begin(), value.end(), 0.0);
     for (std::size_t k = lo; k < hi; ++k)
       if (pressure_fixed_[k]) value[a.row_start()[k - lo]] = 1.0;
-    // A receptor's row is scaled like a continuity row, by sum_f D_f alpha_f over its faces (the
-    // diagonal it would have): rows of one size keep the AMG's strength of connection meaningful.
+    // A receptor's row is scaled like a continuity row, by -sum_f D_f alpha_f over its faces (the
+    // diagonal it would have, negative as the continuity rows' are): rows of one size and one sign
+    // keep the AMG's strength of connection meaningful. With the opposite sign (until 2026-12-17)
+    // the matrix had diagonals of both signs: 3D overset solves took ~80 iterations or did not
+    // converge at all (known defects 7 and 8), and ~11 with one sign.
     receptor_scale_.assign(overset_.receptors.size(), 0.0);
     if (!overset_.receptors.empty()) {
       std::vector<double> laplace(n, 0.0);
@@ -375,10 +378,10 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
       for (std::size_t r = 0; r < overset_.receptors.size(); ++r) {
         const std::size_t k = overset_.receptors[r];
         if (!part_->owns(k) || pressure_fixed_[k]) continue;
-        receptor_scale_[r] = laplace[k];
-        value[a.row_start()[k - lo]] = laplace[k];
+        receptor_scale_[r] = -laplace[k];
+        value[a.row_start()[k - lo]] = -laplace[k];
         for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
-          if (receptor_entry_[e] != SparseMatrix::npos) value[receptor_entry_[e]] -= laplace[k] * overset_.donors[e].second;
+          if (receptor_entry_[e] != SparseMatrix::npos) value[receptor_entry_[e]] += laplace[k] * overset_.donors[e].second;
       }
     }
     for (std::size_t i = 0; i < local_faces_.size(); ++i) {
@@ -484,7 +487,9 @@ double IncompressibleFlow<D>::max_cfl() const {
     out[mesh_.faces()[f].b] += std::max(-relative, 0.0);
   }
   double cfl = 0;
-  for (std::size_t k = part_->first(); k < part_->last(); ++k) cfl = std::max(cfl, opt_.time_step * out[k] / mesh_.volume(k));
+  // Holes are in no equation: the fluxes next to them mean nothing.
+  for (std::size_t k = part_->first(); k < part_->last(); ++k)
+    if (overset_.role[k] != NodeRole::Hole) cfl = std::max(cfl, opt_.time_step * out[k] / mesh_.volume(k));
   return part_->max(cfl);
 }
 
