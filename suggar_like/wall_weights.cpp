@@ -47,6 +47,7 @@ struct WallFace {
   int na = 0, nb = 0;
   std::vector<Eigen::Vector3d> x;     // the face's points
   std::vector<double> sign;           // per panel: +1 when d/da x d/db points into the wall
+  std::vector<bool> hole;             // per panel: a corner is a hole (it neither counts nor covers)
   std::vector<Element> elements;      // two per panel (one when planar)
   std::vector<Eigen::Vector3d> centre;
   double reach = 0;                   // the largest distance of an element's point from its centre
@@ -57,7 +58,7 @@ struct WallFace {
   int panels_b() const { return planar ? 1 : nb - 1; }
 };
 
-WallFace make_face(const AssemblyGrid& g, std::size_t grid, int face) {
+WallFace make_face(const AssemblyGrid& g, std::size_t grid, int face, const std::vector<bool>* holes) {
   const StructuredBlock& b = g.block;
   const FaceAxes ax = axes_of(b, face);
   const std::array<int, 3> n{b.ni(), b.nj(), b.nk()};
@@ -65,11 +66,12 @@ WallFace make_face(const AssemblyGrid& g, std::size_t grid, int face) {
   w.grid = grid, w.face = face, w.planar = b.is_planar();
   w.name = b.name() + "." + face_name(face);
   w.na = n[static_cast<std::size_t>(ax.d1)], w.nb = n[static_cast<std::size_t>(ax.d2)];
-  auto point = [&](int layer, int a, int c) {
+  auto index = [&](int layer, int a, int c) {
     std::array<int, 3> ijk{};
     ijk[static_cast<std::size_t>(ax.d)] = layer, ijk[static_cast<std::size_t>(ax.d1)] = a, ijk[static_cast<std::size_t>(ax.d2)] = c;
-    return b.point(ijk[0], ijk[1], ijk[2]);
+    return b.index(ijk[0], ijk[1], ijk[2]);
   };
+  auto point = [&](int layer, int a, int c) { return b.point(index(layer, a, c)); };
   for (int c = 0; c < w.nb; ++c)
     for (int a = 0; a < w.na; ++a) w.x.push_back(point(ax.fixed, a, c));
   const auto box = [&] {
@@ -82,9 +84,13 @@ WallFace make_face(const AssemblyGrid& g, std::size_t grid, int face) {
   if (thin) throw InputError("grid '" + b.name() + "': wall face " + face_name(face) + " of a block one point thick");
   for (int c = 0; c < w.panels_b(); ++c)
     for (int a = 0; a < w.panels_a(); ++a) {
+      const int cn = w.planar ? 1 : 2;
+      bool hole = false;
+      for (int da = 0; da < 2; ++da)
+        for (int dc = 0; dc < cn; ++dc) hole = hole || (holes && (*holes)[index(ax.fixed, a + da, c + dc)]);
+      w.hole.push_back(hole);
       // Into the wall is away from the layer inside the block.
       Eigen::Vector3d out = Eigen::Vector3d::Zero();
-      const int cn = w.planar ? 1 : 2;
       for (int da = 0; da < 2; ++da)
         for (int dc = 0; dc < cn; ++dc) out += point(ax.fixed, a + da, c + dc) - point(ax.inner, a + da, c + dc);
       auto add = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2) {
@@ -97,7 +103,7 @@ WallFace make_face(const AssemblyGrid& g, std::size_t grid, int face) {
           e.normal = (p1 - p0).cross(p2 - p0);
           e.longest = std::max({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
         }
-        if (!(e.normal.norm() > 1e-14 * e.longest * e.longest)) return;  // a degenerate panel (a pole)
+        if (hole || !(e.normal.norm() > 1e-14 * e.longest * e.longest)) return;  // a hole's panel, or a degenerate one (a pole)
         e.normal.normalize();
         if (e.normal.dot(out) < 0) e.normal = -e.normal;
         const Eigen::Vector3d m = w.planar ? Eigen::Vector3d((p0 + p1) / 2) : Eigen::Vector3d((p0 + p1 + p2) / 3);
@@ -220,15 +226,17 @@ bool boxes_overlap(const WallFace& p, const WallFace& q) {
 // The weights of face w's points, from the earlier faces of its object.
 std::vector<double> face_weights(const WallFace& w, const std::vector<Earlier>& earlier, int m) {
   std::vector<double> area(w.x.size(), 0.0), uncovered(w.x.size(), 0.0);
-  if (earlier.empty()) return std::vector<double>(w.x.size(), 1.0);
   const std::int64_t panels = std::int64_t(w.panels_a()) * w.panels_b();
   std::vector<std::array<double, 8>> quarters(static_cast<std::size_t>(panels));
+  const bool any_hole = std::find(w.hole.begin(), w.hole.end(), true) != w.hole.end();
+  if (earlier.empty() && !any_hole) return std::vector<double>(w.x.size(), 1.0);
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::int64_t p = 0; p < panels; ++p) {
     const int a = int(p % w.panels_a()), c = int(p / w.panels_a());
     for (int ca = 0; ca < 2; ++ca)
       for (int cb = 0; cb < (w.planar ? 1 : 2); ++cb) {
-        const auto q = quarter_area(w, a, c, ca, cb, earlier, m);
+        auto q = quarter_area(w, a, c, ca, cb, earlier, m);
+        if (w.hole[static_cast<std::size_t>(p)]) q[1] = 0;  // a hole's panel counts nothing
         quarters[static_cast<std::size_t>(p)][static_cast<std::size_t>(4 * ca + 2 * cb)] = q[0];
         quarters[static_cast<std::size_t>(p)][static_cast<std::size_t>(4 * ca + 2 * cb + 1)] = q[1];
       }
@@ -259,7 +267,7 @@ double WallWeights::at(std::size_t grid, int face, int i, int j, int k) const {
               stride[grid][static_cast<std::size_t>(face)] * static_cast<std::size_t>(ijk[static_cast<std::size_t>(d2)]));
 }
 
-WallWeights wall_weights(const Assembly& assembly, int samples) {
+WallWeights wall_weights(const Assembly& assembly, int samples, const std::vector<std::vector<bool>>* holes) {
   if (samples < 1) throw InputError("wall weights: at least one sample per quarter");
   WallWeights out;
   out.weight.resize(assembly.grids.size());
@@ -269,7 +277,7 @@ WallWeights wall_weights(const Assembly& assembly, int samples) {
   for (std::size_t g = 0; g < assembly.grids.size(); ++g) {
     const AssemblyGrid& grid = assembly.grids[g];
     for (int f = 0; f < (grid.block.is_planar() ? 4 : 6); ++f)
-      if (grid.faces[static_cast<std::size_t>(f)] == FaceKind::Wall) walls[grid.object].push_back(make_face(grid, g, f));
+      if (grid.faces[static_cast<std::size_t>(f)] == FaceKind::Wall) walls[grid.object].push_back(make_face(grid, g, f, holes ? &(*holes)[g] : nullptr));
   }
   for (const auto& [object, faces] : walls) {
     std::vector<std::unique_ptr<CentreTree>> trees;

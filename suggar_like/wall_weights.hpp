@@ -37,7 +37,10 @@ struct WallWeights {
   double at(std::size_t grid, int face, int i, int j, int k) const;
 };
 
-// `samples`: m, the samples per quarter along each direction (>= 1).
-WallWeights wall_weights(const Assembly& assembly, int samples = 16);
+// `samples`: m, the samples per quarter along each direction (>= 1). `holes`, when given (per
+// grid, Plot3D order, true at a hole of the connectivity), leaves out the panels with a hole
+// corner: they neither count nor cover, so their piece of surface counts on the next face that
+// covers it (a patch's corners, where its fringes meet, are holes without a value).
+WallWeights wall_weights(const Assembly& assembly, int samples = 16, const std::vector<std::vector<bool>>* holes = nullptr);
 
 }  // namespace towtank::connectivity

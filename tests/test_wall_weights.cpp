@@ -142,6 +142,18 @@ TEST_CASE("A patch that lies on an earlier one counts nothing, the earlier one e
   // Faces that are no walls have no weights; their lookups give 1.
   CHECK(w.weight[1][KMax].empty());
   CHECK(w.at(1, KMax, 0, 0, 2) == 1.0);
+  // A hole of the first (a corner point at the wall) takes its panel out: the copy counts there.
+  std::vector<std::vector<bool>> holes(2);
+  for (std::size_t g = 0; g < 2; ++g) holes[g].assign(a.grids[g].block.point_count(), false);
+  holes[0][a.grids[0].block.index(0, 0, 0)] = true;
+  const WallWeights h = wall_weights(a, 16, &holes);
+  CHECK(h.at(0, KMin, 0, 0, 0) == 0.0);  // its only panel is out
+  CHECK(h.at(1, KMin, 0, 0, 0) == 1.0);  // the copy's point there counts fully
+  // Three of the point's four quarters (by area, not quite 3/4) still count; the fourth on the copy.
+  CHECK(h.at(0, KMin, 1, 1, 0) > 0.6);
+  CHECK(h.at(0, KMin, 1, 1, 0) < 0.8);
+  CHECK(h.at(0, KMin, 1, 1, 0) + h.at(1, KMin, 1, 1, 0) == Approx(1).margin(1e-12));
+  CHECK(h.at(1, KMin, 4, 4, 0) == 0.0);
 }
 
 TEST_CASE("Two overlapping arcs around a circle: its area once (planar walls)", "[wall_weights]") {

@@ -7,6 +7,10 @@
 assembly:
   name: sphere_buoyancy
   description: a sphere under six overlapping cube-sphere patches in a closed spherical tank
+# The patches are alike: none is finer than another where they overlap, so no overlap
+# minimisation (finer_ratio 0.01: a cell would have to be 100 times smaller to take points over);
+# only the two-layer fringes are receptors.
+connectivity: {finer_ratio: 0.01}
 objects:
   - name: sphere
 grids:

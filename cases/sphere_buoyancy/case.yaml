@@ -23,7 +23,7 @@ flow:
 
 time:
   step: 0.1
-  end: 1
+  end: 10
 
 solver:
   progress_every: 1

@@ -4,9 +4,9 @@
 # (the sphere goes from x = 0 to x = -20; its wake trails behind it, towards +x).
 # assembly_fixed.yaml is the same near-body grids around a sphere that stays, in uniform flow.
 # Coarse grids, what the cost of the 3D overset pressure solves allows for now (docs/flow-solver.md,
-# known defect 7): the cube-sphere 9 x 9 points per face, 9 from the wall (first cell 0.01 D); the
+# known defect 7, since fixed): the cube-sphere 9 x 9 points per face, 9 from the wall (first cell 0.01 D); the
 # refinement box h = 0.2 D; the background h = 0.4 D (with 0.8 D, four times the refinement
-# box's, the translating sphere diverged at t = 1.45: known defect 7).
+# box's, the translating sphere diverged at t = 1.45, before the fix of known defect 7).
 assembly:
   name: translating_sphere
   description: sphere moving at U = 1 along -x, Re 100; cube-sphere in a surge-following refinement box

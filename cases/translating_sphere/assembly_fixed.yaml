@@ -3,9 +3,9 @@
 # refinement box, in a background box from 4 D upstream to 28 D downstream (the translating
 # case's background as the sphere sees it at the end of its run).
 # Coarse grids, what the cost of the 3D overset pressure solves allows for now (docs/flow-solver.md,
-# known defect 7): the cube-sphere 9 x 9 points per face, 9 from the wall (first cell 0.01 D); the
+# known defect 7, since fixed): the cube-sphere 9 x 9 points per face, 9 from the wall (first cell 0.01 D); the
 # refinement box h = 0.2 D; the background h = 0.4 D (with 0.8 D, four times the refinement
-# box's, the translating sphere diverged at t = 1.45: known defect 7).
+# box's, the translating sphere diverged at t = 1.45, before the fix of known defect 7).
 assembly:
   name: fixed_sphere
   description: sphere at rest in a uniform stream U = 1 along +x, Re 100, the grids of translating_sphere

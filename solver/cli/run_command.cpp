@@ -385,9 +385,9 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
     const config::Section& fs = c.section("forces");
     walls = force_walls(fs, mesh);
     if (grid.overset) {
-      overlapping = overset::overlapping_walls(grid.overset->assembly, mesh);
+      overlapping = overset::overlapping_walls(grid.overset->assembly, mesh, &flow.overset().role);
       for (const std::string& face : overlapping.overlapped)
-        spdlog::info("wall {} overlaps an earlier wall of its object: its forces are weighted (each piece of surface counts once)", face);
+        spdlog::info("wall {} is weighted: an earlier wall of its object overlaps it, or it has holes (each piece of surface counts once)", face);
     }
     const double l_ref = fs.get_real("reference_length");
     if (D == 2 && fs.has("reference_area")) fs.fail("reference_area", "a 2D force is per unit span: give reference_length only");

@@ -5,8 +5,17 @@
 namespace towtank::overset {
 
 template <int D>
-OverlappingWalls overlapping_walls(const connectivity::Assembly& assembly, const DualMesh<D>& mesh) {
-  const connectivity::WallWeights w = connectivity::wall_weights(assembly);
+OverlappingWalls overlapping_walls(const connectivity::Assembly& assembly, const DualMesh<D>& mesh, const std::vector<NodeRole>* role) {
+  std::vector<std::vector<bool>> holes;
+  if (role)
+    for (int b = 0; b < mesh.block_count(); ++b) {
+      const StructuredBlock& block = assembly.grids[static_cast<std::size_t>(b)].block;
+      std::vector<bool>& h = holes.emplace_back(block.point_count(), false);
+      for (int k = 0; k < block.nk(); ++k)
+        for (int j = 0; j < block.nj(); ++j)
+          for (int i = 0; i < block.ni(); ++i) h[block.index(i, j, k)] = (*role)[mesh.node(b, i, j, k)] == NodeRole::Hole;
+    }
+  const connectivity::WallWeights w = connectivity::wall_weights(assembly, 16, role ? &holes : nullptr);
   OverlappingWalls out;
   out.overlapped = w.overlapped;
   if (w.overlapped.empty()) return out;
@@ -32,7 +41,7 @@ OverlappingWalls overlapping_walls(const connectivity::Assembly& assembly, const
   return out;
 }
 
-template OverlappingWalls overlapping_walls<2>(const connectivity::Assembly&, const DualMesh<2>&);
-template OverlappingWalls overlapping_walls<3>(const connectivity::Assembly&, const DualMesh<3>&);
+template OverlappingWalls overlapping_walls<2>(const connectivity::Assembly&, const DualMesh<2>&, const std::vector<NodeRole>*);
+template OverlappingWalls overlapping_walls<3>(const connectivity::Assembly&, const DualMesh<3>&, const std::vector<NodeRole>*);
 
 }  // namespace towtank::overset

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solver/mesh/dual_mesh.hpp"
+#include "solver/overset/overset_nodes.hpp"
 #include "suggar_like/assembly.hpp"
 
 namespace towtank::overset {
@@ -15,8 +16,9 @@ struct OverlappingWalls {
   std::vector<std::string> overlapped;  // the wall faces whose weights are not all 1 ("grid.k_min")
 };
 
-// The assembly's grids are the mesh's blocks, in order (assembly_blocks).
+// The assembly's grids are the mesh's blocks, in order (assembly_blocks). `role`, when given, the
+// connectivity's node roles: panels with a hole corner neither count nor cover (wall_weights).
 template <int D>
-OverlappingWalls overlapping_walls(const connectivity::Assembly& assembly, const DualMesh<D>& mesh);
+OverlappingWalls overlapping_walls(const connectivity::Assembly& assembly, const DualMesh<D>& mesh, const std::vector<NodeRole>* role = nullptr);
 
 }  // namespace towtank::overset
