@@ -11,6 +11,8 @@
 #                                     1998, Re 100, KC 5) on moving overset grids, three grid sets
 #   scripts/validate.sh translating_sphere   a sphere moving through fluid at rest (3D, moving overset
 #                                     grids, a hybrid refinement box) against the fixed sphere in a stream
+#   scripts/validate.sh sphere_buoyancy   fluid at rest around a sphere under six overlapping surface
+#                                     patches (overlapping walls): its pressure force against Archimedes'
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
 #                                     far field at 20 D as their domain (RADIUS=50: at 50 D)
 #   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding), far field at 50 D (RADIUS=25: 25 D)
@@ -472,12 +474,25 @@ mms3d() { orders_test mms3d "[mms3d]"; }
 # The 2D one on the unit square, 33 -> 65 -> 129 at nu dt / h^2 = 12.8 (tests/test_flow_2d.cpp [mms2d]).
 mms2d() { orders_test mms2d "[mms2d]"; }
 
+# The buoyancy of a sphere under overlapping patches (cases/sphere_buoyancy, issue 6): the pressure
+# force at the end against (4/3) pi R^3, R = 0.5, within 0.5 %.
+sphere_buoyancy() {
+  local out=validation/sphere_buoyancy
+  mkdir -p "$out"
+  [ "${REUSE:-0}" = 1 ] || "$towtank" run cases/sphere_buoyancy/case.yaml --output "$out/run" | grep -E "flow step|connectivity:"
+  awk -F, 'NR == 1 { for (k = 1; k <= NF; ++k) if ($k == "fz_pressure") c = k; next } { t = $2; f = $c }
+    END { v = 4 / 3 * 3.14159265358979 * 0.125; d = (f - v) / v
+          printf "t = %g: F_z %.5f against %.5f: %+.3f %% (limit 0.5 %%) %s\n", t, f, v, 100 * d, (d < 0.005 && d > -0.005) ? "PASS" : "MISS" }' \
+    "$out/run/forces.csv" | tee "$out/summary.txt"
+}
+
 case "$name" in
   cavity) cavity ;;
   dfg_2d1) dfg_2d1 ;;
   cylinder_overset) cylinder_overset ;;
   oscillating_cylinder) oscillating_cylinder ;;
   translating_sphere) translating_sphere ;;
+  sphere_buoyancy) sphere_buoyancy ;;
   dfg_2d2) dfg_2d2 ;;
   cylinder) cylinder ;;
   cylinder_shedding) cylinder_shedding ;;
@@ -485,5 +500,5 @@ case "$name" in
   sphere) sphere ;;
   mms3d) mms3d ;;
   mms2d) mms2d ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
 esac
