@@ -16,6 +16,12 @@ using namespace towtank;
 
 namespace {
 
+overset::BackendOptions in_process() {
+  overset::BackendOptions o;
+  o.kind = "inprocess";
+  return o;
+}
+
 using test::block_of;
 
 StructuredBlock moved(StructuredBlock b, const RigidTransform& t) {
@@ -164,7 +170,7 @@ TEST_CASE("uniform flow through a moving, rotating overset assembly stays unifor
   std::fill(flow.u().begin(), flow.u().end(), u.x());
   std::fill(flow.v().begin(), flow.v().end(), u.y());
   Assembly engine_assembly = a;
-  auto backend = overset::make_backend({"inprocess"}, engine_assembly);
+  auto backend = overset::make_backend(in_process(), engine_assembly);
   overset::MovingOverset<2> loop(a, blocks.groups, mesh, flow, *backend, patch_motion);
   std::size_t uncovered = 0, covered = 0;
   for (int n = 0; n < 100; ++n) {
@@ -209,7 +215,7 @@ std::pair<double, double> couette_errors(const overset::ObjectMotion& motion, do
   IncompressibleFlow2d flow(mesh, bc, o);
   for (std::size_t k = 0; k < mesh.nodes(); ++k) flow.u()[k] = mesh.point(k).y();
   Assembly engine_assembly = a;
-  auto backend = overset::make_backend({"inprocess"}, engine_assembly);
+  auto backend = overset::make_backend(in_process(), engine_assembly);
   overset::MovingOverset<2> loop(a, blocks.groups, mesh, flow, *backend, motion);
   for (int n = 0; n < static_cast<int>(std::lround(2 / dt)); ++n) loop.step();
   double error = 0, pressure = 0;
@@ -283,7 +289,7 @@ TEST_CASE("uniform flow through a moving, turning assembly in space stays unifor
   IncompressibleFlow3d flow(mesh, bc, o);
   for (int c = 0; c < 3; ++c) std::fill(flow.velocity(c).begin(), flow.velocity(c).end(), u[c]);
   Assembly engine_assembly = a;
-  auto backend = overset::make_backend({"inprocess"}, engine_assembly);
+  auto backend = overset::make_backend(in_process(), engine_assembly);
   auto motion = [](double t) {
     const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7 * std::sin(2 * t), Eigen::Vector3d(0.3, -1, 0.5).normalized()).toRotationMatrix();
     return std::vector<protocol::ObjectPlacement>{
@@ -342,7 +348,7 @@ TEST_CASE("a hybrid grid follows only its degrees of freedom; the flow through i
   std::fill(flow.u().begin(), flow.u().end(), u.x());
   std::fill(flow.v().begin(), flow.v().end(), u.y());
   Assembly engine_assembly = a;
-  auto backend = overset::make_backend({"inprocess"}, engine_assembly);
+  auto backend = overset::make_backend(in_process(), engine_assembly);
   auto surge = [](double t) { return 0.3 * std::sin(t); };
   auto motion = [&](double t) {
     const Eigen::Matrix3d yaw = Eigen::AngleAxisd(0.5 * std::sin(t), Eigen::Vector3d::UnitZ()).toRotationMatrix();

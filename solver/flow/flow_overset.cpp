@@ -27,7 +27,7 @@ void IncompressibleFlow<D>::set_overset(OversetNodes nodes) {
   setup_equations();
 }
 
-// f_r = sum_d w_d f_d at the owned receptors, all from the values before (a receptor may be
+// f_r = sum_d w_d f_d at the owned receptors (not those with a velocity condition), all from the values before (a receptor may be
 // another's donor: filled in order, the result would depend on the order and so on the number of
 // MPI ranks), then the halo exchanged. Chains of receptors settle over the correctors; the
 // momentum and pressure solves hold every receptor row exactly.
@@ -43,7 +43,7 @@ void IncompressibleFlow<D>::interpolate_receptors(Components& f) const {
       value[r] = sum;
     }
     for (std::size_t r = 0; r < overset_.receptors.size(); ++r)
-      if (part_->owns(overset_.receptors[r])) f[c][overset_.receptors[r]] = value[r];
+      if (part_->owns(overset_.receptors[r]) && interpolated_velocity(overset_.receptors[r])) f[c][overset_.receptors[r]] = value[r];
   }
   exchange(f);
 }

@@ -177,9 +177,9 @@ typename IncompressibleFlow<D>::Momentum IncompressibleFlow<D>::assemble_momentu
   // The row of a velocity condition or a hole is the identity (its off-diagonal entries were left
   // at zero). A receptor's is v_r - sum_d w_d v_d = 0, scaled like a solved row (by the diagonal
   // it would have): the grids' velocities are coupled inside the momentum solve.
-  for (std::size_t k = first; k < last; ++k) value[momentum_diagonal_[k - first]] = solved(k) || receptor_index_[k] != SparseMatrix::npos ? m.diagonal[k] : 1.0;
+  for (std::size_t k = first; k < last; ++k) value[momentum_diagonal_[k - first]] = solved(k) || interpolated_velocity(k) ? m.diagonal[k] : 1.0;
   for (std::size_t r = 0; r < overset_.receptors.size(); ++r)
-    for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e)
+    for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1] && interpolated_velocity(overset_.receptors[r]); ++e)
       if (momentum_donor_entry_[e] != SparseMatrix::npos) value[momentum_donor_entry_[e]] -= m.diagonal[overset_.receptors[r]] * overset_.donors[e].second;
   m.matrix = &momentum_matrix_;
   return m;
@@ -244,7 +244,7 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
       // A receptor's velocity is its donors', sum_d w_d (h_d - D_d P G p_d), with the pressure
       // part implicit as at a field node. (Taken from the last corrector instead, the grids'
       // continuity converged only over many correctors and a steady solution did not settle.)
-      if (const std::size_t r = receptor_index_[end]; r != SparseMatrix::npos)
+      if (const std::size_t r = receptor_index_[end]; interpolated_velocity(end))
         for (std::size_t e = overset_.donor_start[r]; e < overset_.donor_start[r + 1]; ++e) {
           const auto& [donor, wd] = overset_.donors[e];
           if (solved(donor))
@@ -487,9 +487,10 @@ double IncompressibleFlow<D>::max_cfl() const {
     out[mesh_.faces()[f].b] += std::max(-relative, 0.0);
   }
   double cfl = 0;
-  // Holes are in no equation: the fluxes next to them mean nothing.
+  // Field nodes only: the faces between receptors or next to holes are in no continuity row,
+  // their fluxes mean nothing (a fluid at rest on overset patches showed CFL 1.5 there).
   for (std::size_t k = part_->first(); k < part_->last(); ++k)
-    if (overset_.role[k] != NodeRole::Hole) cfl = std::max(cfl, opt_.time_step * out[k] / mesh_.volume(k));
+    if (field(k)) cfl = std::max(cfl, opt_.time_step * out[k] / mesh_.volume(k));
   return part_->max(cfl);
 }
 
@@ -587,7 +588,7 @@ StepReport IncompressibleFlow<D>::step() {
     for (std::size_t c = 0; c < D; ++c) {
       std::vector<double> b(hi - lo);
       for (std::size_t k = lo; k < hi; ++k)
-        b[k - lo] = receptor_index_[k] != SparseMatrix::npos ? 0.0
+        b[k - lo] = interpolated_velocity(k) ? 0.0
                     : !solved(k)                              ? vel_[c][k]
                                                               : m.rhs[c][k] - mesh_.volume(k) * grad_p[k][static_cast<int>(c)];
       std::vector<double> own = owned_part(vel_[c]);

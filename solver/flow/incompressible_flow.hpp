@@ -211,6 +211,10 @@ class IncompressibleFlow {
   // Momentum is solved at the node: a field node without a velocity condition.
   bool solved(std::size_t k) const { return velocity_patch_[k] < 0 && overset_.role[k] == NodeRole::Field; }
   bool field(std::size_t k) const { return overset_.role[k] == NodeRole::Field; }
+  // A receptor whose velocity comes from its donors: not one with a velocity condition (a wall
+  // node of a grid whose overset fringe meets the wall keeps the wall's velocity; its pressure is
+  // still interpolated).
+  bool interpolated_velocity(std::size_t k) const { return receptor_index_[k] != SparseMatrix::npos && velocity_patch_[k] < 0; }
   void interpolate_receptors(Components& f) const;  // owned receptors from their donors, then the halo exchanged
   void set_velocity(std::size_t node, const Vector& w);
   void exchange(Components& fields) const {
