@@ -1,7 +1,8 @@
 # A sphere of diameter 1 moving at constant speed through fluid at rest (issue 6), units of D:
 # a cube-sphere grid (six blocks, r 0.5 to 1.2) that moves with the object `sphere`, in a
 # refinement box that follows only its surge (a hybrid grid), in a background box along the path
-# (the sphere goes from x = 0 to x = -20; its wake trails behind it, towards +x).
+# (the sphere goes from x = 0 to x = -20, ending 12 D from the background's -x side; its wake
+# trails behind it, towards +x).
 # assembly_fixed.yaml is the same near-body grids around a sphere that stays, in uniform flow.
 # Coarse grids, what the cost of the 3D overset pressure solves allows for now (docs/flow-solver.md,
 # known defect 7, since fixed): the cube-sphere 9 x 9 points per face, 9 from the wall (first cell 0.01 D); the
@@ -24,5 +25,5 @@ grids:
     generate: {kind: box, x_min: -1.6, x_max: 3.2, y_min: -1.6, y_max: 1.6, z_min: -1.6, z_max: 1.6, ni: 25, nj: 17, nk: 17}
     boundaries: {i_min: overset, i_max: overset, j_min: overset, j_max: overset, k_min: overset, k_max: overset}
   - name: background
-    generate: {kind: box, x_min: -24, x_max: 8, y_min: -5, y_max: 5, z_min: -5, z_max: 5, ni: 81, nj: 27, nk: 27}
+    generate: {kind: box, x_min: -32, x_max: 8, y_min: -5, y_max: 5, z_min: -5, z_max: 5, ni: 101, nj: 27, nk: 27}
     boundaries: {i_min: far_field, i_max: far_field, j_min: far_field, j_max: far_field, k_min: far_field, k_max: far_field}

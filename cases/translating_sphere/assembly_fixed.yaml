@@ -1,7 +1,8 @@
 # The grids of assembly.yaml around a sphere that stays at the origin, in a uniform stream U = 1
 # along +x (the fixed-sphere run the translating one is compared with): the same cube-sphere and
-# refinement box, in a background box from 4 D upstream to 28 D downstream (the translating
-# case's background as the sphere sees it at the end of its run).
+# refinement box, in a background box from 12 D upstream to 20 D downstream (the translating
+# case's background as the sphere sees it at the end of its run). With the inlet 4 D upstream
+# (until 2026-12-17) the fixed sphere's drag was 2.3 % higher: C_D 1.1783 instead of 1.1508.
 # Coarse grids, what the cost of the 3D overset pressure solves allows for now (docs/flow-solver.md,
 # known defect 7, since fixed): the cube-sphere 9 x 9 points per face, 9 from the wall (first cell 0.01 D); the
 # refinement box h = 0.2 D; the background h = 0.4 D (with 0.8 D, four times the refinement
@@ -23,5 +24,5 @@ grids:
     generate: {kind: box, x_min: -1.6, x_max: 3.2, y_min: -1.6, y_max: 1.6, z_min: -1.6, z_max: 1.6, ni: 25, nj: 17, nk: 17}
     boundaries: {i_min: overset, i_max: overset, j_min: overset, j_max: overset, k_min: overset, k_max: overset}
   - name: background
-    generate: {kind: box, x_min: -4, x_max: 28, y_min: -5, y_max: 5, z_min: -5, z_max: 5, ni: 81, nj: 27, nk: 27}
+    generate: {kind: box, x_min: -12, x_max: 20, y_min: -5, y_max: 5, z_min: -5, z_max: 5, ni: 81, nj: 27, nk: 27}
     boundaries: {i_min: far_field, i_max: far_field, j_min: far_field, j_max: far_field, k_min: far_field, k_max: far_field}
