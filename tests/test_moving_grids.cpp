@@ -196,11 +196,36 @@ TEST_CASE("uniform flow through a moving, rotating overset assembly stays unifor
 
 namespace {
 
+// The backend it is given, recording the (step, iteration) of each request.
+class RecordingBackend : public overset::ConnectivityBackend {
+ public:
+  explicit RecordingBackend(Assembly& a) : inner_(overset::make_backend(in_process(), a)) {}
+  std::vector<std::pair<std::int64_t, std::int64_t>> requests;
+
+ protected:
+  DomainConnectivity fetch(const overset::ConnectivityRequest& r) override {
+    requests.emplace_back(r.step, r.iteration);
+    return inner_->update(r);
+  }
+
+ private:
+  std::unique_ptr<overset::ConnectivityBackend> inner_;
+};
+
+struct CouetteRun {
+  double error = 0, pressure = 0;  // the largest velocity error of the points that are not holes, the largest pressure
+  std::vector<double> u, v;         // at the end
+  std::vector<std::pair<std::int64_t, std::int64_t>> requests;
+  int step_requests = 0;            // as the steps counted them
+  double seconds = 0;               // the steps' connectivity waits, summed
+};
+
 // Couette flow u = y in a channel [0, 3] x [0, 1] (31 x 11; a wall at rest below, one moving at
 // u = 1 above, inlet u = y, outlet) with a patch (half-width 0.3, 13 x 13, turned by 0.5) moving
-// over it by `motion` for 2 time units; the largest velocity error of the points that are not
-// holes, and the largest pressure.
-std::pair<double, double> couette_errors(const overset::ObjectMotion& motion, double dt) {
+// over it by `motion` for `duration`; with `again`, motions that change within a step, after
+// which the patch must be where `end` (default: `motion`) has it.
+CouetteRun couette(const overset::ObjectMotion& motion, double dt, int outer_iterations = 1, const overset::IterationMotion& again = {},
+                   double duration = 2, const overset::ObjectMotion& end = {}, MPI_Comm comm = MPI_COMM_SELF) {
   const Assembly a = patch_over_background("channel", 13, 0.3, {1.5, 0.5}, 31, 11);
   const auto blocks = overset::assembly_blocks(a);
   DualMesh2d mesh(blocks.blocks, {}, blocks.groups);
@@ -210,21 +235,36 @@ std::pair<double, double> couette_errors(const overset::ObjectMotion& motion, do
   bc[6] = BoundaryCondition2d::wall();
   bc[7] = BoundaryCondition2d::wall(Eigen::Vector2d(1, 0));
   FlowOptions o;
-  o.reynolds = 10, o.time_step = dt;
+  o.reynolds = 10, o.time_step = dt, o.outer_iterations = outer_iterations;
   o.pressure_tolerance = o.momentum_tolerance = 1e-12;
-  IncompressibleFlow2d flow(mesh, bc, o);
+  IncompressibleFlow2d flow(mesh, bc, o, comm);
   for (std::size_t k = 0; k < mesh.nodes(); ++k) flow.u()[k] = mesh.point(k).y();
   Assembly engine_assembly = a;
-  auto backend = overset::make_backend(in_process(), engine_assembly);
-  overset::MovingOverset<2> loop(a, blocks.groups, mesh, flow, *backend, motion);
-  for (int n = 0; n < static_cast<int>(std::lround(2 / dt)); ++n) loop.step();
-  double error = 0, pressure = 0;
+  RecordingBackend backend(engine_assembly);
+  overset::MovingOverset<2> loop(a, blocks.groups, mesh, flow, backend, motion);
+  loop.set_iteration_motion(again);
+  CouetteRun run;
+  for (int n = 0; n < static_cast<int>(std::lround(duration / dt)); ++n) {
+    const overset::MovingStep s = loop.step();
+    run.step_requests += s.requests;
+    run.seconds += s.connectivity_seconds;
+  }
+  flow.gather_fields();
   for (std::size_t k = 0; k < mesh.nodes(); ++k)
     if (flow.overset().role[k] != NodeRole::Hole) {
-      error = std::max(error, (flow.velocity_at(k) - Eigen::Vector2d(mesh.point(k).y(), 0)).norm());
-      pressure = std::max(pressure, std::abs(flow.p()[k]));
+      run.error = std::max(run.error, (flow.velocity_at(k) - Eigen::Vector2d(mesh.point(k).y(), 0)).norm());
+      run.pressure = std::max(run.pressure, std::abs(flow.p()[k]));
     }
-  return {error, pressure};
+  run.u = flow.u(), run.v = flow.v();
+  run.requests = backend.requests;
+  const RigidTransform placed = (end ? end : motion)(flow.time())[0].local;
+  REQUIRE((mesh.block_points(0)[0] - placed.apply(a.grids[0].block.point(0)).head<2>()).norm() < 1e-12);
+  return run;
+}
+
+std::pair<double, double> couette_errors(const overset::ObjectMotion& motion, double dt) {
+  const CouetteRun r = couette(motion, dt);
+  return {r.error, r.pressure};
 }
 
 }  // namespace
@@ -365,4 +405,71 @@ TEST_CASE("a hybrid grid follows only its degrees of freedom; the flow through i
   for (std::size_t k = 0; k < mesh.nodes(); ++k) error = std::max(error, (flow.velocity_at(k) - u).norm());
   INFO("velocity error " << error);
   CHECK(error <= 1e-10);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Motions that change within a step (predicted from forces, the 6DOF issue; seed paper Figure 4):
+// the loop asks them before each outer iteration after the first and requests the connectivity
+// again when they move.
+
+namespace {
+
+std::vector<protocol::ObjectPlacement> translating(double t) {
+  return {{"patch", RigidTransform::translation_by({0.3 * std::sin(2 * t), 0.05 * std::sin(3 * t), 0})}};
+}
+
+}  // namespace
+
+// A predictor one step behind (the placement at t - dt, as a force-driven motion's first guess can
+// be) corrected at the second outer iteration to the exact placement and left there: two
+// requests a step, numbered (step, 0) and (step, 1); the patch ends where the motion has it, and
+// the outer iterations converge to the exact Couette flow (on exact placements from the start it
+// is exact to 2e-14): measured 3.1e-6, 5.8e-8, 1.3e-11 after one step of 3, 5, 10 iterations.
+TEST_CASE("a motion that changes within a step gets a connectivity request at the iteration it moves", "[moving]") {
+  const double dt = 0.02;
+  auto behind = [dt](double t) { return translating(t > 0 ? t - dt : t); };  // the start (t = 0, -dt) as it is
+  auto corrected = [](double t, int iteration) -> std::optional<std::vector<protocol::ObjectPlacement>> {
+    if (iteration == 1) return translating(t);
+    return std::nullopt;
+  };
+  const CouetteRun r = couette(behind, dt, 10, corrected, 0.1, translating);
+  std::vector<std::pair<std::int64_t, std::int64_t>> expected{{0, 0}};
+  for (std::int64_t n = 1; n <= 5; ++n) expected.insert(expected.end(), {{n, 0}, {n, 1}});
+  CHECK(r.requests == expected);
+  CHECK(r.step_requests == 10);
+  CHECK(r.seconds > 0);
+  const double three = couette(behind, dt, 3, corrected, dt, translating).error, five = couette(behind, dt, 5, corrected, dt, translating).error;
+  INFO("velocity error after 5 steps of 10 iterations " << r.error << "; after one step of 3 and 5 iterations " << three << ", " << five);
+  CHECK(r.error <= 1e-10);
+  CHECK(five <= three / 20);
+}
+
+// Moving the grids again, mid-step, to where they already are changes nothing: the new
+// connectivity, grid velocities and matrices are those of the step's start, and the iterate,
+// its history and the face fluxes go on untouched.
+TEST_CASE("moving the grids again within a step to the same placement changes nothing", "[moving]") {
+  const double dt = 0.02;
+  auto same = [](double t, int) -> std::optional<std::vector<protocol::ObjectPlacement>> { return translating(t); };
+  const CouetteRun again = couette(translating, dt, 3, same, 0.4), once = couette(translating, dt, 3, {}, 0.4);
+  CHECK(again.requests.size() == 1 + 20 * 3);
+  CHECK(once.requests.size() == 1 + 20);
+  double diff = 0;
+  for (std::size_t k = 0; k < once.u.size(); ++k) diff = std::max({diff, std::abs(again.u[k] - once.u[k]), std::abs(again.v[k] - once.v[k])});
+  INFO("largest difference " << diff);
+  CHECK(diff <= 1e-14);
+}
+
+// In parallel the whole state is gathered around a mid-step move (a new connectivity brings a new
+// halo): two ranks give the one-rank flow. Hidden: ctest runs [mpi] under mpirun with two ranks.
+TEST_CASE("two ranks give the one-rank flow when the grids move within steps", "[.][mpi]") {
+  const double dt = 0.02;
+  auto behind = [dt](double t) { return translating(t > 0 ? t - dt : t); };
+  auto exact = [](double t, int) -> std::optional<std::vector<protocol::ObjectPlacement>> { return translating(t); };
+  const CouetteRun alone = couette(behind, dt, 3, exact, 0.1, translating, MPI_COMM_SELF);
+  const CouetteRun together = couette(behind, dt, 3, exact, 0.1, translating, MPI_COMM_WORLD);
+  REQUIRE(alone.requests == together.requests);
+  double diff = 0;
+  for (std::size_t k = 0; k < alone.u.size(); ++k) diff = std::max({diff, std::abs(alone.u[k] - together.u[k]), std::abs(alone.v[k] - together.v[k])});
+  INFO("largest difference " << diff << " (velocities of order 1; error of the flow " << alone.error << ")");
+  CHECK(diff <= 1e-9);
 }

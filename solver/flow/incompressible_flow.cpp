@@ -555,7 +555,7 @@ double IncompressibleFlow<D>::largest_change(const Components& before, std::size
 }
 
 template <int D>
-StepReport IncompressibleFlow<D>::step() {
+StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& before_iteration) {
   const std::size_t n = mesh_.nodes(), lo = part_->first(), hi = part_->last();
   if (steps_ == 0) {  // the face fluxes of the initial field (the same on every rank)
     apply_velocity_conditions(0, n, time_);
@@ -570,6 +570,7 @@ StepReport IncompressibleFlow<D>::step() {
     vel_old_ = vel_prev_ = vel_;
   }
   check_finite(-1);
+  if (before_iteration && part_->parallel()) gather_state();  // flux_n below, on faces a new halo may bring
   const bool bdf2 = steps_ > 0;
   const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? 2.0 : 1.0, c2 = bdf2 ? -0.5 : 0.0;
   StepReport report;
@@ -577,6 +578,10 @@ StepReport IncompressibleFlow<D>::step() {
   const std::vector<double> flux_n = flux_, flux_b_n = flux_b_;
   static const char* equations[] = {"u-momentum", "v-momentum", "w-momentum"};
   for (int outer = 0; outer < opt_.outer_iterations; ++outer) {
+    if (outer > 0 && before_iteration) {
+      if (part_->parallel()) gather_state();
+      before_iteration(outer);
+    }
     // On moving grids a receptor keeps, at first, the value the last step gave it where it was:
     // its donors' values are of their old positions (each node carries its own past, as the
     // time derivative needs), so interpolating them at the new weights would mix the two.

@@ -173,7 +173,13 @@ class IncompressibleFlow {
   // A body force per unit volume, S of Eq. (1) (propeller, manufactured solutions).
   void set_source(std::function<Vector(const Vector&, double)> source) { source_ = std::move(source); }
 
-  StepReport step();
+  // One time step: its outer (nonlinear) iterations, then the hole fill (Eq. 56). Where motions
+  // change within the step (predicted from forces, the 6DOF issue), `before_iteration(outer)` is
+  // called before each outer iteration after the first (outer = 1, 2, ...): it may move the grids
+  // again (mesh.place, then move_grids) to where the motion now has them at the step's end; the
+  // iteration then continues from the current iterate on the moved grids. In parallel the whole
+  // state is gathered around it (a new connectivity brings a new halo).
+  StepReport step(const std::function<void(int outer)>& before_iteration = {});
   double time() const { return time_; }
   double time_step() const { return opt_.time_step; }
   int steps_done() const { return steps_; }

@@ -22,15 +22,15 @@ MovingOverset<D>::MovingOverset(const connectivity::Assembly& assembly, std::vec
     centre_.push_back(sum[g] / count[g]);
   }
   const double t = flow_.time(), dt = flow.time_step();
-  history_ = {block_placements(t), block_placements(t - dt)};
+  history_ = {block_placements(motion_(t)), block_placements(motion_(t - dt))};
   mesh_.place(history_[0]);
   flow_.move_grids(std::vector<GridVelocity>(static_cast<std::size_t>(mesh_.block_count())),
-                   overset_nodes(mesh_, request(t, flow_.steps_done()), assembly_.source, assembly_.accept_orphans, donors_));
+                   overset_nodes(mesh_, request(t, motion_(t), flow_.steps_done(), 0), assembly_.source, assembly_.accept_orphans, donors_));
 }
 
 template <int D>
-std::vector<RigidTransform> MovingOverset<D>::block_placements(double t) {
-  for (const auto& p : motion_(t)) assembly_.objects.set_local(p.object, p.local);
+std::vector<RigidTransform> MovingOverset<D>::block_placements(const std::vector<protocol::ObjectPlacement>& objects) {
+  for (const auto& p : objects) assembly_.objects.set_local(p.object, p.local);
   const std::vector<RigidTransform> now = connectivity::grid_transforms(assembly_);
   std::vector<RigidTransform> placed;
   for (std::size_t g = 0; g < now.size(); ++g) placed.push_back(now[g] * reference_[g].inverse());
@@ -38,32 +38,48 @@ std::vector<RigidTransform> MovingOverset<D>::block_placements(double t) {
 }
 
 template <int D>
-connectivity::DomainConnectivity MovingOverset<D>::request(double t, std::int64_t step) {
+connectivity::DomainConnectivity MovingOverset<D>::request(double t, const std::vector<protocol::ObjectPlacement>& objects, std::int64_t step,
+                                                          int iteration) {
   ConnectivityRequest r;
   r.step = step;
+  r.iteration = iteration;
   r.time = t;
-  for (const auto& p : motion_(t)) r.objects.push_back(p);
+  r.objects = objects;
   return backend_.update(r);
 }
 
 template <int D>
-MovingStep MovingOverset<D>::step() {
-  MovingStep out;
-  const double dt = flow_.time_step(), t = flow_.time() + dt;
+std::vector<RigidTransform> MovingOverset<D>::move_to(double t, const std::vector<protocol::ObjectPlacement>& objects, int iteration, MovingStep& out) {
+  const double dt = flow_.time_step();
   const double waited = backend_.wait_seconds();
-  const connectivity::DomainConnectivity dci = request(t, flow_.steps_done() + 1);
-  out.connectivity_seconds = backend_.wait_seconds() - waited;
-  const std::vector<RigidTransform> now = block_placements(t);
+  const connectivity::DomainConnectivity dci = request(t, objects, flow_.steps_done() + 1, iteration);
+  out.connectivity_seconds += backend_.wait_seconds() - waited;
+  ++out.requests;
+  const std::vector<RigidTransform> now = block_placements(objects);
   mesh_.place(now);
   const bool bdf2 = flow_.steps_done() > 0;  // as the flow's time derivative
   std::vector<GridVelocity> velocity;
   for (std::size_t b = 0; b < now.size(); ++b)
     velocity.push_back(grid_velocity(centre_[b], now[b], history_[0][b], bdf2 ? &history_[1][b] : nullptr, dt));
   flow_.move_grids(std::move(velocity), overset_nodes(mesh_, dci, assembly_.source, assembly_.accept_orphans, donors_));
-  out.roles = flow_.role_changes();
+  out.roles.uncovered += flow_.role_changes().uncovered;
+  out.roles.covered += flow_.role_changes().covered;
+  return now;
+}
+
+template <int D>
+MovingStep MovingOverset<D>::step() {
+  MovingStep out;
+  const double t = flow_.time() + flow_.time_step();
+  std::vector<RigidTransform> now = move_to(t, motion_(t), 0, out);
+  std::function<void(int)> again;
+  if (iteration_motion_)
+    again = [&](int outer) {
+      if (const auto objects = iteration_motion_(t, outer)) now = move_to(t, *objects, outer, out);
+    };
+  out.flow = flow_.step(again);
   out.receptors = flow_.overset().count(NodeRole::Receptor);
   out.holes = flow_.overset().count(NodeRole::Hole);
-  out.flow = flow_.step();
   history_ = {now, history_[0]};
   return out;
 }

@@ -10,10 +10,13 @@
 //      the relative convecting flux, moving walls by Eq. 58);
 //   5. the flow's step: its nonlinear iterations (momentum, PISO correctors), then the Laplace
 //      fill of the hole points (Eq. 56).
-// A prescribed motion does not change within a step, so one request per step is all it needs.
-// Motions predicted from forces (the 6DOF issue) change at every nonlinear iteration; they will
-// request the connectivity again there (iteration 1, 2, ...), which the backends already accept.
+// A prescribed motion does not change within a step: one request per step is all it needs.
+// Motions predicted from forces (the 6DOF issue) change at every nonlinear iteration: given an
+// IterationMotion, the loop asks it before each outer iteration after the first (1, 2, ...) and,
+// when it gives new placements, requests their connectivity (step n+1, that iteration), moves the
+// grids there with their grid velocities from the same history, and the iteration goes on on them.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,11 +30,15 @@ namespace towtank::overset {
 // The objects' local transforms (relative to their parents, as the assembly file's placements)
 // at time t. Objects not listed keep the file's placement.
 using ObjectMotion = std::function<std::vector<protocol::ObjectPlacement>(double t)>;
+// The objects' local transforms at the step's end t for outer iteration `iteration` (1, 2, ...)
+// of the step, or nothing when they are still those the step has (no request then).
+using IterationMotion = std::function<std::optional<std::vector<protocol::ObjectPlacement>>(double t, int iteration)>;
 
 struct MovingStep {
   StepReport flow;
-  RoleChanges roles;         // hole <-> field switches the new connectivity made
-  std::size_t receptors = 0, holes = 0;
+  RoleChanges roles;         // hole <-> field switches the new connectivity made (summed over its requests)
+  std::size_t receptors = 0, holes = 0;  // as the step ends
+  int requests = 0;                 // connectivity requests of the step (1 + the iterations that moved)
   double connectivity_seconds = 0;  // waiting for this step's connectivity
 };
 
@@ -45,17 +52,25 @@ class MovingOverset {
   MovingOverset(const connectivity::Assembly& assembly, std::vector<int> groups, DualMesh<D>& mesh, IncompressibleFlow<D>& flow,
                 ConnectivityBackend& backend, ObjectMotion motion, DonorOrder donors = DonorOrder::Quadratic);
 
+  // Motions that change within a step (none: one request per step).
+  void set_iteration_motion(IterationMotion m) { iteration_motion_ = std::move(m); }
+
   MovingStep step();
 
  private:
-  std::vector<RigidTransform> block_placements(double t);  // of the mesh's blocks at t, from their reference
-  connectivity::DomainConnectivity request(double t, std::int64_t step);
+  // The mesh's block transforms (from their reference) for the objects placed so.
+  std::vector<RigidTransform> block_placements(const std::vector<protocol::ObjectPlacement>& objects);
+  connectivity::DomainConnectivity request(double t, const std::vector<protocol::ObjectPlacement>& objects, std::int64_t step, int iteration);
+  // The grids moved to `objects` at the step's end t (request, place, grid velocities, connectivity
+  // to the flow); returns the block transforms.
+  std::vector<RigidTransform> move_to(double t, const std::vector<protocol::ObjectPlacement>& objects, int iteration, MovingStep& out);
   connectivity::Assembly assembly_;  // its objects' placements follow the motion
   std::vector<int> groups_;
   DualMesh<D>& mesh_;
   IncompressibleFlow<D>& flow_;
   ConnectivityBackend& backend_;
   ObjectMotion motion_;
+  IterationMotion iteration_motion_;
   DonorOrder donors_;
   std::vector<RigidTransform> reference_;  // the file's grid transforms (where the mesh was built)
   std::vector<Eigen::Vector3d> centre_;    // per block: its group's centroid, reference position
