@@ -9,6 +9,8 @@
 #                                     channel grid), against the benchmark and the five-block grids
 #   scripts/validate.sh oscillating_cylinder   a cylinder oscillating in fluid at rest (Duetsch et al.
 #                                     1998, Re 100, KC 5) on moving overset grids, three grid sets
+#                                     (dt 0.02 0.01 0.005; STEPS="0.01 0.01 0.01": all at one step, a
+#                                     study in space alone; LAUNCH="mpirun -np 2": each run on 2 ranks)
 #   scripts/validate.sh translating_sphere   a sphere moving through fluid at rest (3D, moving overset
 #                                     grids, a hybrid refinement box) against the fixed sphere in a stream
 #   scripts/validate.sh sphere_buoyancy   fluid at rest around a sphere under six overlapping surface
@@ -198,7 +200,7 @@ cylinder_overset() {
 # in-line force (Morison C_D, C_a), velocity profiles at phases 180, 210, 330 degrees, their
 # grid convergence. LEVELS="1 2" runs some of the grids (all three by default).
 oscillating_cylinder() {
-  local out=validation/oscillating_cylinder src=cases/oscillating_cylinder steps=(0.02 0.01 0.005)
+  local out=validation/oscillating_cylinder src=cases/oscillating_cylinder steps=(${STEPS:-0.02 0.01 0.005})
   local ogrid=("ni: 21, nj: 65, nk: 1, wall_spacing: 0.02" "ni: 41, nj: 129, nk: 1, wall_spacing: 0.01" "ni: 81, nj: 257, nk: 1, wall_spacing: 0.005")
   local boxes=("ni: 51, nj: 38" "ni: 101, nj: 76" "ni: 201, nj: 151")
   for g in ${LEVELS:-1 2 3}; do
@@ -207,13 +209,14 @@ oscillating_cylinder() {
         -e "/kind: box/s|ni: [0-9]*, nj: [0-9]*|${boxes[$((g - 1))]}|" "$src/assembly.yaml" >"$out/g$g/assembly.yaml"
     sed -e "s|^  step: .*|  step: ${steps[$((g - 1))]}|" -e "s|^  connectivity: daemon|  connectivity: inprocess|" "$src/case.yaml" >"$out/g$g/case.yaml"
     echo "== oscillating_cylinder grid $g: $(grep -o 'ni: [0-9]*, nj: [0-9]*' "$out/g$g/assembly.yaml" | tr '\n' ' ')dt ${steps[$((g - 1))]}"
-    [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/g$g/case.yaml" --output "$out/g$g" | grep -E "overset \(|connectivity:|flow step" | tail -n 3
+    # shellcheck disable=SC2086  # LAUNCH is a command line
+    [ "${REUSE:-0}" = 1 ] || ${LAUNCH:-} "$towtank" run "$out/g$g/case.yaml" --output "$out/g$g" | grep -E "overset \(|connectivity:|flow step" | tail -n 3
     /usr/bin/python3 scripts/oscillating_cylinder.py "$out/g$g" --from 2 >"$out/g$g/figures.txt"
   done
   local finest
   finest=$(for g in 3 2 1; do [ -f "$out/g$g/profiles.csv" ] && echo "$g" && break; done)
   {
-    echo "# oscillating cylinder, Re 100, KC 5: grids g1 g2 g3 (65, 129, 257 around; dt 0.02, 0.01, 0.005), periods 2-5"
+    echo "# oscillating cylinder, Re 100, KC 5: grids g1 g2 g3 (65, 129, 257 around; dt ${steps[*]}), from t = 2 T on"
     for g in 1 2 3; do [ -f "$out/g$g/figures.txt" ] && sed "s/^/g$g: /" "$out/g$g/figures.txt"; done
     if [ -f "$out/g3/figures.txt" ]; then
       echo "# order, extrapolated value, GCI of the fine grid"
