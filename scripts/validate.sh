@@ -249,7 +249,7 @@ GP
 }
 
 # A sphere moving at constant speed through fluid at rest (Re 100) and the same sphere at rest in
-# a uniform stream, on the same near-body overset grids (cases/translating_sphere, coarse): the
+# a uniform stream, on the same near-body overset grids (cases/translating_sphere): the
 # drag histories against each other (the same flow seen from two frames) and the translating
 # sphere's drag at the end against Johnson & Patel (1999), C_D = 1.087.
 translating_sphere() {
@@ -279,7 +279,7 @@ set title 'Sphere, Re = 100: moving at U through fluid at rest, and at rest in a
 set xlabel 't U / D'; set ylabel 'C_D'; set yrange [0.8:2]
 plot '$out/moving/forces.csv' using 2:9 with lines lw 2 title 'translating sphere (moving grids)', \
      '$out/fixed/forces.csv' using 2:9 with lines lw 2 dt 2 title 'fixed sphere in a stream', \
-     1.087 with lines lc rgb 'black' dt 3 title 'Johnson & Patel (1999), steady'
+     1.087 with lines lc rgb 'black' dt 3 title 'Johnson and Patel (1999), steady'
 GP
   echo "plot: $out/translating_sphere.png"
 }
@@ -323,7 +323,7 @@ set grid
 set xlabel 'x / D'; set ylabel 'u / U'
 set xrange [0.5:5]
 set arrow from 0.5 + 2.31, graph 0 to 0.5 + 2.31, graph 1 nohead dt 2
-set label 'Wu & Shu L_w' at 0.5 + 2.31, graph 0.9
+set label 'Wu and Shu L_w' at 0.5 + 2.31, graph 0.9
 plot for [g=1:3] '$out/g'.g.'/samples/wake_centreline.csv' using 1:3 with lines lw 2 title 'grid '.g, 0 with lines lc rgb 'black' notitle
 GP
   echo "plot: $out/cylinder_re40.png"

@@ -4,8 +4,8 @@
 # published steady value (Johnson & Patel 1999: C_D = 1.087) within 3 %. The sphere reaches U
 # over the first 0.1 (a ramp); C_D = F_x / (U^2 A / 2), A = pi D^2 / 4.
 # Run: scripts/validate.sh translating_sphere (both), or scripts/run.sh cases/translating_sphere.
-# On the coarser grids of 2026-12-17 (see assembly.yaml), t = 20: C_D 1.1544, the fixed
-# sphere 1.1508: +0.31 % (pass); +6.2 % of 1.087 (miss: these near-body grids are coarse).
+# Measured 2026-12-17 (docs/validation.md, translating_sphere), t = 20: C_D 1.1029, the fixed
+# sphere 1.0961: +0.61 % (pass); +1.46 % of 1.087 (pass).
 case:
   name: translating_sphere
   description: sphere moving at U = 1 through fluid at rest, Re 100, on moving overset grids
