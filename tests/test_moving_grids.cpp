@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -418,13 +419,20 @@ std::vector<protocol::ObjectPlacement> translating(double t) {
   return {{"patch", RigidTransform::translation_by({0.3 * std::sin(2 * t), 0.05 * std::sin(3 * t), 0})}};
 }
 
+double largest_difference(const CouetteRun& a, const CouetteRun& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < a.u.size(); ++k) d = std::max({d, std::abs(a.u[k] - b.u[k]), std::abs(a.v[k] - b.v[k])});
+  return d;
+}
+
 }  // namespace
 
 // A predictor one step behind (the placement at t - dt, as a force-driven motion's first guess can
 // be) corrected at the second outer iteration to the exact placement and left there: two
 // requests a step, numbered (step, 0) and (step, 1); the patch ends where the motion has it, and
 // the outer iterations converge to the exact Couette flow (on exact placements from the start it
-// is exact to 2e-14): measured 3.1e-6, 5.8e-8, 1.3e-11 after one step of 3, 5, 10 iterations.
+// is exact to 2e-14): measured 3.1e-6, 5.8e-8 after one step of 3, 5 iterations, 7.6e-12 after
+// five steps of 10.
 TEST_CASE("a motion that changes within a step gets a connectivity request at the iteration it moves", "[moving]") {
   const double dt = 0.02;
   auto behind = [dt](double t) { return translating(t > 0 ? t - dt : t); };  // the start (t = 0, -dt) as it is
@@ -444,7 +452,7 @@ TEST_CASE("a motion that changes within a step gets a connectivity request at th
   CHECK(five <= three / 20);
 }
 
-// Moving the grids again, mid-step, to where they already are changes nothing: the new
+// Moving the grids again, mid-step, to where they already are changes nothing (measured: 0): the new
 // connectivity, grid velocities and matrices are those of the step's start, and the iterate,
 // its history and the face fluxes go on untouched.
 TEST_CASE("moving the grids again within a step to the same placement changes nothing", "[moving]") {
@@ -453,8 +461,7 @@ TEST_CASE("moving the grids again within a step to the same placement changes no
   const CouetteRun again = couette(translating, dt, 3, same, 0.4), once = couette(translating, dt, 3, {}, 0.4);
   CHECK(again.requests.size() == 1 + 20 * 3);
   CHECK(once.requests.size() == 1 + 20);
-  double diff = 0;
-  for (std::size_t k = 0; k < once.u.size(); ++k) diff = std::max({diff, std::abs(again.u[k] - once.u[k]), std::abs(again.v[k] - once.v[k])});
+  const double diff = largest_difference(again, once);
   INFO("largest difference " << diff);
   CHECK(diff <= 1e-14);
 }
@@ -468,8 +475,7 @@ TEST_CASE("two ranks give the one-rank flow when the grids move within steps", "
   const CouetteRun alone = couette(behind, dt, 3, exact, 0.1, translating, MPI_COMM_SELF);
   const CouetteRun together = couette(behind, dt, 3, exact, 0.1, translating, MPI_COMM_WORLD);
   REQUIRE(alone.requests == together.requests);
-  double diff = 0;
-  for (std::size_t k = 0; k < alone.u.size(); ++k) diff = std::max({diff, std::abs(alone.u[k] - together.u[k]), std::abs(alone.v[k] - together.v[k])});
+  const double diff = largest_difference(alone, together);
   INFO("largest difference " << diff << " (velocities of order 1; error of the flow " << alone.error << ")");
   CHECK(diff <= 1e-9);
 }
