@@ -44,6 +44,24 @@ int fringe_depth(const std::vector<int>& iblank, const std::array<int, 3>& n, in
   return best == std::numeric_limits<int>::max() ? -1 : best - 1;
 }
 
+// The share of a receptor's weight on donor points that are receptors; `chained` when any such
+// point has a weight.
+double weight_on_receptors(const DomainConnectivity& dci, const Receptor& rc, bool& chained) {
+  const std::array<int, 3>& n = dci.dims[std::size_t(rc.donor_grid)];
+  const std::vector<int>& donor_iblank = dci.iblank[std::size_t(rc.donor_grid)];
+  const int corners = n[2] == 1 ? 4 : 8;
+  double share = 0;
+  chained = false;
+  for (int c = 0; c < corners; ++c) {
+    const std::size_t i = std::size_t(rc.donor.i + (c & 1)), j = std::size_t(rc.donor.j + ((c >> 1) & 1)), k = std::size_t(rc.donor.k + (c >> 2));
+    if (rc.weights[c] != 0 && donor_iblank[i + std::size_t(n[0]) * (j + std::size_t(n[1]) * k)] == kReceptor) {
+      share += rc.weights[c];
+      chained = true;
+    }
+  }
+  return share;
+}
+
 }  // namespace
 
 std::vector<GridReport> report_grids(const DomainConnectivity& dci) {
@@ -70,6 +88,10 @@ std::vector<GridReport> report_grids(const DomainConnectivity& dci) {
     }
     r.size_ratio_min = std::min(r.size_ratio_min, rc.size_ratio);
     r.size_ratio_max = std::max(r.size_ratio_max, rc.size_ratio);
+    bool chained = false;
+    const double on_receptors = weight_on_receptors(dci, rc, chained);
+    r.chained += chained;
+    r.receptor_weight_max = std::max(r.receptor_weight_max, on_receptors);
   }
   for (const Orphan& o : dci.orphans) ++out[std::size_t(o.grid)].orphans;
   for (GridReport& r : out)
@@ -80,15 +102,15 @@ std::vector<GridReport> report_grids(const DomainConnectivity& dci) {
 std::string report_table(const std::vector<GridReport>& grids) {
   std::ostringstream s;
   char line[256];
-  std::snprintf(line, sizeof line, "%-4s %-18s %-15s %10s %10s %10s %8s %6s %21s %17s\n", "grid", "name", "points", "field",
-                "receptor", "hole", "orphan", "fringe", "weights", "donor/receptor");
+  std::snprintf(line, sizeof line, "%-4s %-18s %-15s %10s %10s %10s %8s %6s %21s %17s %9s %13s\n", "grid", "name", "points", "field",
+                "receptor", "hole", "orphan", "fringe", "weights", "donor/receptor", "chained", "on receptors");
   s << line;
   for (std::size_t g = 0; g < grids.size(); ++g) {
     const GridReport& r = grids[g];
     const std::string dims = std::to_string(r.dims[0]) + "x" + std::to_string(r.dims[1]) + "x" + std::to_string(r.dims[2]);
-    std::snprintf(line, sizeof line, "%-4zu %-18s %-15s %10zu %10zu %10zu %8zu %6d [%8.4f, %8.4f] [%6.3f, %7.3f]\n", g,
+    std::snprintf(line, sizeof line, "%-4zu %-18s %-15s %10zu %10zu %10zu %8zu %6d [%8.4f, %8.4f] [%6.3f, %7.3f] %9zu %13.4f\n", g,
                   r.name.substr(0, 18).c_str(), dims.c_str(), r.field, r.receptors, r.holes, r.orphans, r.fringe_depth,
-                  r.weight_min, r.weight_max, r.size_ratio_min, r.size_ratio_max);
+                  r.weight_min, r.weight_max, r.size_ratio_min, r.size_ratio_max, r.chained, r.receptor_weight_max);
     s << line;
   }
   return s.str();
@@ -106,7 +128,8 @@ std::string report_json(const DomainConnectivity& dci, const std::vector<GridRep
       << r.dims[2] << "], \"field\": " << r.field << ", \"receptors\": " << r.receptors << ", \"holes\": " << r.holes
       << ", \"orphans\": " << r.orphans << ", \"fringe_depth\": " << r.fringe_depth << ", \"weight_min\": " << r.weight_min
       << ", \"weight_max\": " << r.weight_max << ", \"size_ratio_min\": " << r.size_ratio_min
-      << ", \"size_ratio_max\": " << r.size_ratio_max << "}" << (g + 1 < grids.size() ? "," : "") << "\n";
+      << ", \"size_ratio_max\": " << r.size_ratio_max << ", \"chained\": " << r.chained
+      << ", \"receptor_weight_max\": " << r.receptor_weight_max << "}" << (g + 1 < grids.size() ? "," : "") << "\n";
   }
   s << "  ]\n}\n";
   return s.str();

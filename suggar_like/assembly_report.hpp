@@ -16,6 +16,11 @@ struct GridReport {
   int fringe_depth = -1;  // -1 when the grid has no field point next to holes
   double weight_min = 0, weight_max = 0;
   double size_ratio_min = 0, size_ratio_max = 0;
+  // Chains: receptors whose donor cell puts weight on points that are themselves receptors (their
+  // values then come from other receptors, a corrector or an iteration late), and the largest
+  // share of a receptor's (trilinear) weight on such points; 1 means no field donor at all.
+  std::size_t chained = 0;
+  double receptor_weight_max = 0;
 };
 
 std::vector<GridReport> report_grids(const DomainConnectivity& dci);

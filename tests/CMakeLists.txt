@@ -28,6 +28,7 @@ add_executable(unit_tests
   test_field_expression.cpp
   test_connectivity_geometry.cpp
   test_connectivity_assembly.cpp
+  test_assembly_report.cpp
   test_protocol.cpp
 )
 target_link_libraries(unit_tests PRIVATE towtank_solver towtank_connectivity Catch2::Catch2 towtank_warnings)
