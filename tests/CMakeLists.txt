@@ -33,7 +33,9 @@ add_executable(unit_tests
 )
 target_link_libraries(unit_tests PRIVATE towtank_solver towtank_connectivity Catch2::Catch2 towtank_warnings)
 target_compile_definitions(unit_tests PRIVATE TOWTANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(unit_tests)
+# -w NoTests: a test whose name ctest and Catch read differently (a ';' splits it into two, each
+# matching nothing) fails instead of passing with no test run.
+catch_discover_tests(unit_tests EXTRA_ARGS -w NoTests)
 
 # The flow solver on two MPI ranks (OpenMPI refuses root without the two variables; CI runs as root).
 find_program(MPIEXEC_PROGRAM NAMES mpiexec mpirun REQUIRED)

@@ -48,7 +48,7 @@ TEST_CASE("the report counts receptor chains and their largest weight on recepto
   CHECK_THAT(report_json(d, grids), Catch::Contains("\"chained\": 1, \"receptor_weight_max\": 1}"));
 }
 
-TEST_CASE("a receptor chain in space is seen through its upper corners; a zero weight is no chain", "[report]") {
+TEST_CASE("a receptor chain in space is seen through its upper corners and a zero weight makes none", "[report]") {
   DomainConnectivity d;
   d.grid_names = {"a", "b"};
   d.dims = {{2, 2, 2}, {2, 2, 2}};

@@ -71,7 +71,7 @@ TEST_CASE("wrong types and out-of-range values say what was allowed", "[config][
   CHECK_THROWS_WITH(ok("title: t\nflow: 5\n" + grids), Contains("expected a section"));
 }
 
-TEST_CASE("missing, duplicated and conflicting keys; all errors reported together", "[config][errors]") {
+TEST_CASE("missing, duplicated and conflicting keys: all errors reported together", "[config][errors]") {
   CHECK_THROWS_WITH(ok("grids:\n  - {name: a, file: a.x}\n"), Contains("required key 'title' is missing"));
   CHECK_THROWS_WITH(ok("title: t\ntitle: u\ngrids:\n  - {name: a, file: a.x}\n"), Contains("case.yaml:2:1") && Contains("given twice"));
   CHECK_THROWS_WITH(ok("title: t\ngrids:\n  - {name: a}\n"), Contains("one of the keys file, shape is needed"));
@@ -91,7 +91,7 @@ TEST_CASE("missing, duplicated and conflicting keys; all errors reported togethe
   }
 }
 
-TEST_CASE("YAML syntax errors carry line and column; missing files are named", "[config][errors]") {
+TEST_CASE("YAML syntax errors carry line and column and missing files are named", "[config][errors]") {
   CHECK_THROWS_WITH(ok("title: [unclosed\ngrids: 3\n"), Contains("case.yaml:") && Contains("not valid YAML"));
   CHECK_THROWS_WITH(load_file("/nonexistent/case.yaml", schema()), Contains("/nonexistent/case.yaml") && Contains("cannot open"));
 }

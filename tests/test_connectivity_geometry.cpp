@@ -131,7 +131,7 @@ TEST_CASE("a cube-sphere wall surface contains exactly the points inside the fac
   CHECK_FALSE(s.contains(Eigen::Vector3d(-0.7, 0.2, 0.2)));
 }
 
-TEST_CASE("a half body is closed by its symmetry plane; a wall that does not close is an error", "[connectivity]") {
+TEST_CASE("a half body is closed by its symmetry plane and a wall that does not close is an error", "[connectivity]") {
   // Half a cylinder's O-grid (y >= 0) of a planar assembly: the wall is a half circle, the
   // symmetry faces lie on y = 0.
   StructuredBlock b("half", 9, 17, 1);

@@ -354,7 +354,7 @@ TEST_CASE("uniform flow through a moving, turning assembly in space stays unifor
 // A hybrid grid follows only its chosen degrees of freedom: a refinement box that follows the
 // surge of the object whose patch surges, sways and yaws moves along x only, and uniform flow
 // through the three grids (patch in refinement box in background) stays uniform.
-TEST_CASE("a hybrid grid follows only its degrees of freedom; the flow through it stays uniform", "[moving]") {
+TEST_CASE("a hybrid grid follows only its degrees of freedom and the flow through it stays uniform", "[moving]") {
   Assembly a;
   a.source = "hybrid_refinement";
   a.objects = ObjectHierarchy::from_parents({{"body", ""}});

@@ -162,7 +162,7 @@ TEST_CASE("the disk moves and rotates with its object", "[propeller]") {
   }
 }
 
-TEST_CASE("coefficients match the paper's (30)-(31); K_T, K_Q, J; the reaction on the ship", "[propeller]") {
+TEST_CASE("coefficients match the paper's (30)-(31): K_T, K_Q, J and the reaction on the ship", "[propeller]") {
   const PropellerDisk d = sample_disk();
   const PropellerLoad load = PropellerLoad::from_coefficients(0.2, 0.03, 0.8, d.radius);
   const double dd = 2 * d.radius, n = 1 / (0.8 * dd);

@@ -69,7 +69,7 @@ TEST_CASE("J1 maps ship-frame velocity to earth-frame velocity of a body point (
   CHECK((body_placement(eta1(t), attitude(t), x_rot).apply(x_rot) - (x_rot + eta1(t))).norm() < 1e-15);
 }
 
-TEST_CASE("Euler angles are recovered from their rotation; J2 refuses gimbal lock", "[transforms]") {
+TEST_CASE("Euler angles are recovered from their rotation and J2 refuses gimbal lock", "[transforms]") {
   for (double t : {0.0, 0.4, 1.9, -2.2}) {
     const EulerAngles a = attitude(t);
     const EulerAngles b = euler_angles_of(j1(a));
