@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "suggar_like/trilinear_cell.hpp"
+
 namespace towtank::connectivity {
 namespace {
 
@@ -53,8 +55,8 @@ double weight_on_receptors(const DomainConnectivity& dci, const Receptor& rc, bo
   double share = 0;
   chained = false;
   for (int c = 0; c < corners; ++c) {
-    const std::size_t i = std::size_t(rc.donor.i + (c & 1)), j = std::size_t(rc.donor.j + ((c >> 1) & 1)), k = std::size_t(rc.donor.k + (c >> 2));
-    if (rc.weights[c] != 0 && donor_iblank[i + std::size_t(n[0]) * (j + std::size_t(n[1]) * k)] == kReceptor) {
+    const IJK p = cell_corner(rc.donor, c);
+    if (rc.weights[c] != 0 && donor_iblank[std::size_t(p.i) + std::size_t(n[0]) * (std::size_t(p.j) + std::size_t(n[1]) * std::size_t(p.k))] == kReceptor) {
       share += rc.weights[c];
       chained = true;
     }

@@ -22,10 +22,11 @@ MovingOverset<D>::MovingOverset(const connectivity::Assembly& assembly, std::vec
     centre_.push_back(sum[g] / count[g]);
   }
   const double t = flow_.time(), dt = flow.time_step();
-  history_ = {block_placements(motion_(t)), block_placements(motion_(t - dt))};
+  const std::vector<protocol::ObjectPlacement> start = motion_(t);
+  history_ = {block_placements(start), block_placements(motion_(t - dt))};
   mesh_.place(history_[0]);
   flow_.move_grids(std::vector<GridVelocity>(static_cast<std::size_t>(mesh_.block_count())),
-                   overset_nodes(mesh_, request(t, motion_(t), flow_.steps_done(), 0), assembly_.source, assembly_.accept_orphans, donors_));
+                   overset_nodes(mesh_, request(t, start, flow_.steps_done(), 0), assembly_.source, assembly_.accept_orphans, donors_));
 }
 
 template <int D>
