@@ -484,12 +484,11 @@ namespace {
 
 // The steady form of the closed-square solution above (T = 1): walls at rest all round, the
 // pressure cos(pi x) cos(pi y) non-trivial along them. Largest pressure errors on the boundary
-// nodes and inside, after marching to a steady state. Known defect 4 in its smallest form: the
-// wall pressure converges at first order (17, 33, 65: 0.25, 0.108, 0.049, at x = 1/4 where the
-// normal velocity curves most), the velocity at second order (0.044, 0.011, 0.0028). The near-wall
-// correction (FlowOptions::near_wall_curvature) is off in a closed domain; forced on here it gave
-// 0.076, 0.019, 0.0052 on the walls, but with the level node taking the rows' imbalance.
-// unit_tests "[wall_pressure]" (hidden: a diagnostic, 10 s).
+// nodes and inside, after marching to a steady state. Known defect 4 in its smallest form: by
+// default (no near-wall correction in a closed domain) the wall pressure converges at first order
+// (17, 33, 65: 0.25, 0.108, 0.049, at x = 1/4 where the normal velocity curves most), the
+// velocity at second order (0.044, 0.011, 0.0028). With FlowOptions::near_wall_closed: 0.074,
+// 0.018, 0.0052 (and 0.0014 on 129), the velocity 0.014, 0.0054, 0.0018, 0.00052.
 struct WallErrors {
   double p_wall = 0, p_inside = 0, v_max = 0;
   std::string where, where_inside, where_v;
@@ -497,13 +496,14 @@ struct WallErrors {
   double p_l2 = 0, v_l2 = 0;
 };
 
-WallErrors closed_square_errors(const StructuredBlock& block, double dt) {
+WallErrors closed_square_errors(const StructuredBlock& block, double dt, bool near_wall_closed) {
   const Unsteady m{0.1};
   const DualMesh2d mesh(block);
   FlowOptions o;
   o.reynolds = 10;
   o.time_step = dt;
   o.pressure_tolerance = o.momentum_tolerance = 1e-11;
+  o.near_wall_closed = near_wall_closed;
   IncompressibleFlow2d flow(mesh, std::vector<BoundaryCondition2d>(4), o);
   flow.set_source([m](const Eigen::Vector2d& x, double) { return m.source(x, 0.0); });
   int steps = 0;
@@ -533,12 +533,30 @@ WallErrors closed_square_errors(const StructuredBlock& block, double dt) {
 
 }  // namespace
 
-TEST_CASE("wall pressure of a closed square converges", "[.][wall_pressure]") {
-  for (int n : {17, 33, 65}) {
-    const double h = 1.0 / (n - 1);
-    const WallErrors e = closed_square_errors(square(n), std::min(0.05, 10 * h * h / 0.1));
-    std::printf("%d: %d steps: pressure error on the walls %.4e (%s), inside %.4e (%s); velocity %.4e (%s); L2 p %.4e v %.4e\n", n, e.steps, e.p_wall,
-                e.where.c_str(), e.p_inside, e.where_inside.c_str(), e.v_max, e.where_v.c_str(), std::sqrt(e.p_l2), std::sqrt(e.v_l2));
-    std::fflush(stdout);
-  }
+TEST_CASE("a closed square's wall pressure converges at second order with the near-wall correction", "[flow2d][mms]") {
+  // 17 -> 33 (2 s): 0.074 -> 0.018 with it, order 2.0; 0.25 -> 0.108 without, order 1.2.
+  auto order = [](bool near_wall_closed) {
+    const WallErrors coarse = closed_square_errors(square(17), 0.05, near_wall_closed), fine = closed_square_errors(square(33), 0.05, near_wall_closed);
+    UNSCOPED_INFO("near_wall_closed " << near_wall_closed << ": wall pressure " << coarse.p_wall << " -> " << fine.p_wall << " (" << fine.where
+                                      << "), inside " << coarse.p_inside << " -> " << fine.p_inside << ", velocity " << coarse.v_max << " -> "
+                                      << fine.v_max);
+    CHECK(fine.steps < 3000);
+    return std::log2(coarse.p_wall / fine.p_wall);
+  };
+  const double with = order(true), without = order(false);
+  CHECK(with > 1.9);
+  CHECK(without < 1.4);  // known defect 4 where the option is off: if this fails, the default got better
+}
+
+// unit_tests "[wall_pressure]" (hidden: 17, 33, 65 with and without the correction, 20 s).
+TEST_CASE("wall pressure of a closed square, three grids", "[.][wall_pressure]") {
+  for (bool near_wall_closed : {false, true})
+    for (int n : {17, 33, 65}) {
+      const double h = 1.0 / (n - 1);
+      const WallErrors e = closed_square_errors(square(n), std::min(0.05, 10 * h * h / 0.1), near_wall_closed);
+      std::printf("near_wall_closed %d, %d: %d steps: pressure error on the walls %.4e (%s), inside %.4e (%s); velocity %.4e (%s); L2 p %.4e v %.4e\n",
+                  near_wall_closed, n, e.steps, e.p_wall, e.where.c_str(), e.p_inside, e.where_inside.c_str(), e.v_max, e.where_v.c_str(),
+                  std::sqrt(e.p_l2), std::sqrt(e.v_l2));
+      std::fflush(stdout);
+    }
 }

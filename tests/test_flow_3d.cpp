@@ -78,12 +78,14 @@ struct Errors {
 // The pseudo-time step keeps nu dt / h_min^2 <= 16 (h_min ~ 0.4 / (n - 1) where the grid is
 // finest): at 0.1 the 33^3 grid has 64, and the near-wall mode of known defect 1 keeps it from
 // settling (|dv/dt| ~ 0.02 after 400 steps).
-Errors manufactured_errors(int n, double nu) {
+Errors manufactured_errors(int n, double nu, bool near_wall_closed) {
   const DualMesh3d mesh(block_of(n, warped));
   const Manufactured m{nu};
   std::vector<BoundaryCondition3d> sides(6, BoundaryCondition3d::inlet(std::function<Vector3d(const Vector3d&)>(Manufactured::velocity)));
   const double h_min = 0.4 / (n - 1);
-  IncompressibleFlow3d flow(mesh, sides, tight(1 / nu, std::min(0.1, 16 * h_min * h_min / nu)));
+  FlowOptions o = tight(1 / nu, std::min(0.1, 16 * h_min * h_min / nu));
+  o.near_wall_closed = near_wall_closed;
+  IncompressibleFlow3d flow(mesh, sides, o);
   flow.set_source([m](const Vector3d& x, double) { return m.source(x); });
   int steps = 0;
   for (; steps < 2000; ++steps)
@@ -112,8 +114,8 @@ struct Orders {
   Errors fine;
 };
 
-Orders manufactured_orders(int coarse_n, int fine_n) {
-  const Errors c = manufactured_errors(coarse_n, 0.1), f = manufactured_errors(fine_n, 0.1);
+Orders manufactured_orders(int coarse_n, int fine_n, bool near_wall_closed = true) {
+  const Errors c = manufactured_errors(coarse_n, 0.1, near_wall_closed), f = manufactured_errors(fine_n, 0.1, near_wall_closed);
   const double r = std::log(double(fine_n - 1) / (coarse_n - 1));
   const Orders o{std::log(c.v_max / f.v_max) / r, std::log(c.v_l2 / f.v_l2) / r, std::log(c.p_max / f.p_max) / r, std::log(c.p_l2 / f.p_l2) / r, f};
   UNSCOPED_INFO("errors " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << c.v_max << " -> " << f.v_max << ", L2 " << c.v_l2 << " -> "
@@ -143,19 +145,21 @@ TEST_CASE("a uniform stream through a warped 3D grid stays uniform", "[flow3d]")
 }
 
 TEST_CASE("a 3D manufactured solution on a warped cube converges at second order", "[flow3d][mms]") {
-  // The fast version, 9^3 -> 17^3 (2 s). Measured: velocity L2 1.95, max 1.72; pressure L2 2.18,
-  // max 1.46, with the largest errors on 17^3 0.0085 (velocity) and 0.22 (pressure, on an edge of
-  // the cube). Before the boundary fluxes took the faces' first moments (docs/flow-solver.md):
-  // 0.021 and 0.67 on 17^3, orders 1.41 and 1.68 (its 9^3 errors were larger still). The max
-  // norms are not asymptotic on this pair; their bounds and the errors guard what is achieved.
+  // The fast version, 9^3 -> 17^3 (2 s), with the near-wall correction (FlowOptions::
+  // near_wall_closed: the cube is a closed domain). Measured: velocity L2 2.18, max 2.42; pressure
+  // L2 2.56, max 1.50, with the largest errors on 17^3 0.0062 (velocity) and 0.173 (pressure, on
+  // an edge of the cube). Without the correction: 1.95, 1.72, 2.18, 1.46 and 0.0085, 0.22; before
+  // the boundary fluxes took the faces' first moments (docs/flow-solver.md): 0.021 and 0.67 on
+  // 17^3. The max norms are not asymptotic on this pair; their bounds and the errors guard what is
+  // achieved.
   // scripts/validate.sh mms3d runs the 17^3 -> 33^3 pair.
   const Orders o = manufactured_orders(9, 17);
   CHECK(o.v_l2 >= 1.9);
   CHECK(o.p_l2 >= 1.8);
-  CHECK(o.v_max >= 1.6);
+  CHECK(o.v_max >= 2.2);
   CHECK(o.p_max >= 1.4);
-  CHECK(o.fine.v_max < 0.01);
-  CHECK(o.fine.p_max < 0.3);
+  CHECK(o.fine.v_max < 0.007);
+  CHECK(o.fine.p_max < 0.19);
 }
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {

@@ -56,27 +56,42 @@ void IncompressibleFlow<D>::find_cut_faces() {
 // condition (correct_pressure: its continuity row takes sum_m s_m . v_m): over its inner faces
 // to inside nodes b, S_out (G_a . d - (v_b - v_a)) / 4 with G_a the boundary gradient
 // (second order) and d = x_b - x_a, the velocity's curvature along the edge that avg(v) misses.
-// Not in a closed domain: the correction is a row's, not a face's, so the continuity rows no
-// longer sum to the boundary's flux, and the pressure equation of a domain without an outlet,
-// solvable only when they do, put the difference on its level node (the manufactured solution
-// in the inlet-bounded square: pressure error 3.2 instead of 2.5e-4). An outlet carries it.
+// A node with no inner face (a box's edge or corner) takes it over its cut faces instead: none of
+// its faces has an opposite, and the wall face opposite each is exact (a wall node's cut faces
+// come in opposite pairs whose misses cancel, as inside). The correction is a row's, not a face's,
+// so the continuity rows no longer sum to the boundary's flux. An outlet carries the difference;
+// a closed domain (FlowOptions::near_wall_closed) spreads it by volume with the boundary's
+// remainder (spread_near_wall_pressure; left on the level node it was a point source: the
+// manufactured solution in the inlet-bounded square had pressure error 3.2 instead of 2.5e-4).
+// Not on closed overset grids, whose level node balances the receptors' remainder instead
+// (balance_closed_overset).
 template <int D>
 void IncompressibleFlow<D>::find_near_wall_weights() {
   near_wall_.clear();
-  if (!opt_.near_wall_curvature || closed_) return;
+  closed_near_wall_ = false;
+  if (!opt_.near_wall_curvature || (closed_ && (!opt_.near_wall_closed || !overset_.receptors.empty()))) return;
+  closed_near_wall_ = closed_;
+  auto outlet = [&](std::size_t k) { return velocity_patch_[k] < 0 && slip_normal_[k].isZero() && mesh_.on_boundary(k); };
+  std::vector<char> inner(mesh_.nodes(), 0);  // a boundary node with a face to an inside node
+  for (std::size_t f : local_faces_) {
+    const auto& face = mesh_.faces()[f];
+    if (mesh_.on_boundary(face.a) != mesh_.on_boundary(face.b)) inner[face.a] = inner[face.b] = 1;
+  }
   std::vector<std::size_t> slot(mesh_.nodes(), SparseMatrix::npos);
   for (std::size_t f : local_faces_) {
     const auto& face = mesh_.faces()[f];
-    if (mesh_.on_boundary(face.a) == mesh_.on_boundary(face.b)) continue;
-    const bool a_on = mesh_.on_boundary(face.a);
-    const std::size_t wall = a_on ? face.a : face.b, inside = a_on ? face.b : face.a;
-    if (velocity_patch_[wall] < 0 || !part_->owns(wall)) continue;
-    if (slot[wall] == SparseMatrix::npos) slot[wall] = near_wall_.size(), near_wall_.push_back({wall, {}});
-    NearWall& row = near_wall_[slot[wall]];
-    const Vector d = mesh_.point(inside) - mesh_.point(wall), s = 0.25 * (a_on ? face.area : Vector(-face.area));
-    add_weight(row.weights, wall, s);
-    add_weight(row.weights, inside, Vector(-s));
-    for (const auto& [m, w] : mesh_.wall_gradient_stencil(wall)) add_weight(row.weights, m, Vector(w.dot(d) * s));
+    const bool cut = mesh_.on_boundary(face.a) && mesh_.on_boundary(face.b);
+    if ((!mesh_.on_boundary(face.a) && !mesh_.on_boundary(face.b)) || outlet(face.a) || outlet(face.b)) continue;
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t wall = side == 0 ? face.a : face.b, other = side == 0 ? face.b : face.a;
+      if (!mesh_.on_boundary(wall) || velocity_patch_[wall] < 0 || !part_->owns(wall) || (cut && inner[wall])) continue;
+      if (slot[wall] == SparseMatrix::npos) slot[wall] = near_wall_.size(), near_wall_.push_back({wall, {}});
+      NearWall& row = near_wall_[slot[wall]];
+      const Vector d = mesh_.point(other) - mesh_.point(wall), s = 0.25 * (side == 0 ? face.area : Vector(-face.area));
+      add_weight(row.weights, wall, s);
+      add_weight(row.weights, other, Vector(-s));
+      for (const auto& [m, w] : mesh_.wall_gradient_stencil(wall)) add_weight(row.weights, m, Vector(w.dot(d) * s));
+    }
   }
 }
 
@@ -96,6 +111,45 @@ void IncompressibleFlow<D>::update_near_wall_correction(const Components& v) {
   for (const NearWall& row : near_wall_)
     for (const auto& [m, s] : row.weights)
       for (std::size_t c = 0; c < D; ++c) near_wall_correction_[row.node] += s[static_cast<int>(c)] * v[c][m];
+}
+
+// The pressure part of the near-wall corrections of all ranks' rows, sum_t c_t p_t (the
+// level node's too, whose row is not solved): a closed domain spreads it with the boundary's
+// remainder, so that the continuity rows sum to zero and the level node's holds by itself.
+template <int D>
+double IncompressibleFlow<D>::near_wall_pressure_outflow(const std::vector<double>& p) const {
+  double sum = 0;
+  for (std::size_t i = 0; i < near_wall_.size(); ++i) {
+    if (!field(near_wall_[i].node)) continue;
+    for (std::size_t t = wall_start_[i]; t < wall_start_[i + 1]; ++t)
+      for (const auto& [col, w] : pressure_columns(wall_terms_[t].node)) sum += wall_term_value_[t] * w * p[col];
+  }
+  return part_->sum(sum);
+}
+
+// In a closed domain the near-wall rows' pressure part s = w^T p (near_wall_pressure_outflow)
+// is spread by volume as the boundary's remainder is: the rows other than the level node's are
+// A p = b - u s, u_k = V_k / V. With y the solution of A y = b (just solved, in p_) and z that of
+// A z = u (once per matrix), p = y - s z with s = w^T y / (1 + w^T z) (Sherman-Morrison; lagged
+// by a corrector instead, s made the closed square's pressure oscillate at its level node).
+// Returns the pressure iterations it took.
+template <int D>
+int IncompressibleFlow<D>::spread_near_wall_pressure(bool first) {
+  const std::size_t lo = part_->first(), hi = part_->last();
+  int iterations = 0;
+  if (first) {
+    std::vector<double> u(hi - lo, 0.0), z(hi - lo, 0.0);  // z from zero each step: a restart repeats it
+    for (std::size_t k = lo; k < hi; ++k)
+      if (!pressure_fixed_[k]) u[k - lo] = mesh_.volume(k) / total_volume_;
+    iterations = solve(pressure_solver_, pressure_matrix_, u, z, false, "pressure").iterations;
+    wall_response_.assign(mesh_.nodes(), 0.0);
+    set_owned_part(wall_response_, z);
+    part_->exchange({&wall_response_});
+    wall_response_outflow_ = near_wall_pressure_outflow(wall_response_);
+  }
+  const double s = near_wall_pressure_outflow(p_) / (1 + wall_response_outflow_);
+  for (std::size_t k = 0; k < p_.size(); ++k) p_[k] -= s * wall_response_[k];
+  return iterations;
 }
 
 // A far-field face takes the free stream where it enters (S . U < 0) and is an outlet elsewhere.
@@ -209,6 +263,8 @@ void IncompressibleFlow<D>::update_boundary_fluxes(std::size_t first, std::size_
   template IncompressibleFlow<D>::Vector IncompressibleFlow<D>::boundary_gradient(std::size_t, std::size_t) const; \
   template void IncompressibleFlow<D>::find_near_wall_weights();                                                   \
   template void IncompressibleFlow<D>::update_near_wall_correction(const Components&);                             \
+  template double IncompressibleFlow<D>::near_wall_pressure_outflow(const std::vector<double>&) const;             \
+  template int IncompressibleFlow<D>::spread_near_wall_pressure(bool);                                             \
   template void IncompressibleFlow<D>::update_boundary_fluxes(std::size_t, std::size_t, double);
 TOWTANK_BOUNDARY_MEMBERS(2)
 TOWTANK_BOUNDARY_MEMBERS(3)

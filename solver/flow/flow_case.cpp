@@ -156,6 +156,10 @@ config::SectionSpec solver_spec() {
                     "a boundary node's continuity takes the velocity's curvature along its inner faces' edges, which their averaged velocity "
                     "misses (its pressure second order instead of first)")
                 .with_default(true),
+            boolean("near_wall_closed",
+                    "the near-wall curvature in a closed domain (no outlet) too, its sum spread over the domain: the wall pressure second "
+                    "order instead of first, at one more pressure solve per step")
+                .with_default(false),
             choice("convection", {"upwind2", "upwind3", "upwind1"},
                    "convection scheme: second-order upwind, third-order upwind-biased (kappa = 1/3) or first-order upwind")
                 .with_default(std::string("upwind2")),
@@ -279,6 +283,7 @@ FlowOptions flow_options(const config::Section& c) {
   o.nonorthogonal_sweeps = static_cast<int>(s.get_int("nonorthogonal_sweeps"));
   o.time_consistent_smoothing = s.get_bool("time_consistent_smoothing");
   o.near_wall_curvature = s.get_bool("near_wall_curvature");
+  o.near_wall_closed = s.get_bool("near_wall_closed");
   const std::string scheme = s.get_text("convection");
   o.convection = scheme == "upwind1" ? Convection::Upwind1 : scheme == "upwind3" ? Convection::Upwind3 : Convection::Upwind2;
   o.momentum_tolerance = s.get_real("momentum_tolerance");

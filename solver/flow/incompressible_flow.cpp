@@ -299,12 +299,12 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
   }
   term_value_.assign(terms_.size(), 0.0);
   wall_terms_.clear();
-  std::vector<std::size_t> wall_start(1, 0);  // near_wall_[i]'s terms: [wall_start[i], wall_start[i + 1])
+  wall_start_.assign(1, 0);
   for (const NearWall& row : near_wall_) {
     for (const auto& [m, s] : row.weights)
       if (solved(m))
         for (const auto& [node, w] : gradient_stencils_[m]) wall_terms_.push_back({node, 0.0, -project(m, s).dot(w), m});
-    wall_start.push_back(wall_terms_.size());
+    wall_start_.push_back(wall_terms_.size());
   }
   wall_term_value_.assign(wall_terms_.size(), 0.0);
   std::vector<std::size_t> wall_row(hi - lo, SparseMatrix::npos);
@@ -333,7 +333,7 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
           for (const auto& [col, w] : pressure_columns(terms_[t].node))
             if (!pressure_fixed_[col]) pressure_matrix_.add(static_cast<long>(col), 0.0);
       if (wall_row_counts(k))
-        for (std::size_t t = wall_start[wall_row[k - lo]]; t < wall_start[wall_row[k - lo] + 1]; ++t)
+        for (std::size_t t = wall_start_[wall_row[k - lo]]; t < wall_start_[wall_row[k - lo] + 1]; ++t)
           for (const auto& [col, w] : pressure_columns(wall_terms_[t].node))
             if (!pressure_fixed_[col]) pressure_matrix_.add(static_cast<long>(col), 0.0);
     }
@@ -360,7 +360,7 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
   for (std::size_t i = 0; i < near_wall_.size(); ++i) {
     const std::size_t row = near_wall_[i].node;
     if (!wall_row_counts(row)) continue;
-    for (std::size_t t = wall_start[i]; t < wall_start[i + 1]; ++t)
+    for (std::size_t t = wall_start_[i]; t < wall_start_[i + 1]; ++t)
       for (const auto& [col, w] : pressure_columns(wall_terms_[t].node)) {
         if (pressure_fixed_[col]) wall_fixed_terms_.push_back({row, t, col, -w});
         else wall_term_entries_.push_back({t, pressure_matrix_.find(row - lo, static_cast<long>(col)), -w});
@@ -471,6 +471,8 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   if (closed_) {
     // A closed domain's boundary fluxes must sum to zero for the pressure equation to have a
     // solution; discretised boundary velocities leave an O(h^2) remainder, spread by volume.
+    // (The near-wall rows' velocity parts are in the outflow, their pressure parts spread after
+    // the solve: spread_near_wall_pressure.)
     double imbalance = 0;
     for (std::size_t k = lo; k < hi; ++k) imbalance += field(k) ? boundary_outflow(k) : 0.0;
     imbalance = part_->sum(imbalance);
@@ -495,6 +497,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   set_owned_part(p_, p_own);
   part_->exchange({&p_});
   if (closed_ && !overset_.receptors.empty()) r.iterations += balance_closed_overset(predicted, level_source, first);
+  if (closed_near_wall_) r.iterations += spread_near_wall_pressure(first);
   for (std::size_t i = 0; i < local_faces_.size(); ++i) {
     const std::size_t f = local_faces_[i];
     flux_[f] = predicted[f];
@@ -727,16 +730,21 @@ StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& bef
   report.time = time_;
   report.velocity_change = largest_change(vel_n, 0, opt_.time_step);
   // Continuity residual of the nodes whose pressure is solved for (the near-wall corrections of
-  // the final velocity with them).
+  // the final velocity with them; in a closed domain less its share of the rows' sum, which the
+  // pressure equation spreads by volume).
   update_near_wall_correction(vel_);
   std::vector<double> balance(n, 0.0);
   for (std::size_t f : local_faces_) {
     balance[mesh_.faces()[f].a] += flux_[f];
     balance[mesh_.faces()[f].b] -= flux_[f];
   }
+  const bool spreads = closed_ && overset_.receptors.empty();  // (closed overset grids: balance_closed_overset)
+  double spread = 0;
+  for (std::size_t k = lo; k < hi; ++k) balance[k] += boundary_outflow(k), spread += spreads && field(k) ? balance[k] : 0.0;
+  spread = spreads ? part_->sum(spread) / total_volume_ : 0.0;
   double divergence = 0;
   for (std::size_t k = lo; k < hi; ++k)
-    if (!pressure_fixed_[k] && field(k)) divergence = std::max(divergence, std::abs(balance[k] + boundary_outflow(k)) / mesh_.volume(k));
+    if (!pressure_fixed_[k] && field(k)) divergence = std::max(divergence, std::abs(balance[k] - spread * mesh_.volume(k)) / mesh_.volume(k));
   report.divergence = part_->max(divergence);
   return report;
 }

@@ -128,6 +128,10 @@ struct FlowOptions {
   // A boundary node's continuity takes its inner faces' missing velocity curvature along their
   // edges, so that it is second order (update_near_wall_correction; known defect 4).
   bool near_wall_curvature = true;
+  // ... in a closed domain too (no outlet), where the rows' sum must be spread over the domain:
+  // one more pressure solve per step (spread_near_wall_pressure), about 1.35 times the cost of a
+  // cavity's step. Off: a closed domain's wall pressure converges at first order.
+  bool near_wall_closed = false;
   Convection convection = Convection::Upwind2;
   double momentum_tolerance = 1e-8;
   double pressure_tolerance = 1e-8;
@@ -292,6 +296,12 @@ class IncompressibleFlow {
   };
   std::vector<NearWall> near_wall_;
   void find_near_wall_weights();
+  std::vector<std::size_t> wall_start_;  // near_wall_[i]'s pressure terms: wall_terms_[wall_start_[i], wall_start_[i + 1])
+  double near_wall_pressure_outflow(const std::vector<double>& p) const;  // all ranks' rows, with pressure p
+  bool closed_near_wall_ = false;        // near-wall rows in a closed domain (spread_near_wall_pressure)
+  std::vector<double> wall_response_;    // z of spread_near_wall_pressure
+  double wall_response_outflow_ = 0;     // w^T z
+  int spread_near_wall_pressure(bool first);
   double total_volume_ = 0;
   std::vector<BoundaryCondition<D>> patches_;
   OversetNodes overset_;
