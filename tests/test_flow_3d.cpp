@@ -163,11 +163,14 @@ TEST_CASE("a 3D manufactured solution on a warped cube converges at second order
 }
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {
-  // The issue's targets. Measured: velocity L2 2.00, max 1.87; pressure L2 1.94, max 1.00: the
-  // largest pressure error (0.11 on 33^3) sits on an edge of the cube, where the boundary fluxes'
-  // linear reconstruction is not cancelled by an opposite face (docs/flow-solver.md, known
-  // defect 4): this check fails until that is fixed. (Before the first moments: velocity max
-  // 1.895, pressure max 1.14 with 0.28 at a corner.)
+  // The issue's targets, with the near-wall correction (near_wall_closed). Measured 2026-12-18:
+  // velocity L2 2.02, max 2.06 (met); pressure L2 0.86, max 0.14: the 33^3 grid did not settle in
+  // 2000 steps (|dv/dt| ~ 0.05-0.1 after 150; nor without the correction, ~0.04 after 175), so its
+  // pressure (max error 0.157 on an edge, L2 0.0060) is not the converged one. Without the
+  // correction (2026-12-15): 2.00, 1.87, 1.94, 1.00 with 0.11 on an edge; before the first
+  // moments 1.895 and pressure max 1.14 with 0.28 at a corner. 25^3 settles in 78 steps: pressure
+  // max 0.106, L2 0.0044 (0.142, 0.0053 without the edges' correction). The checks fail until
+  // the 33^3 grid settles with second-order pressure (docs/flow-solver.md, known defects 1, 4).
   const Orders o = manufactured_orders(17, 33);
   WARN("observed orders 17^3 -> 33^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max << ", L2 " << o.p_l2);
   CHECK(o.v_l2 >= 1.9);

@@ -129,7 +129,7 @@ struct FlowOptions {
   // edges, so that it is second order (update_near_wall_correction; known defect 4).
   bool near_wall_curvature = true;
   // ... in a closed domain too (no outlet), where the rows' sum must be spread over the domain:
-  // one more pressure solve per step (spread_near_wall_pressure), about 1.35 times the cost of a
+  // one more pressure solve per step (spread_near_wall_pressure), about 1.5 times the cost of a
   // cavity's step. Off: a closed domain's wall pressure converges at first order.
   bool near_wall_closed = false;
   Convection convection = Convection::Upwind2;
