@@ -85,6 +85,10 @@ Errors manufactured_errors(int n, double nu, bool near_wall_closed) {
   const double h_min = 0.4 / (n - 1);
   FlowOptions o = tight(1 / nu, std::min(0.1, 16 * h_min * h_min / nu));
   o.near_wall_closed = near_wall_closed;
+  // One predictor sweep: the second (the default, for time accuracy on skewed grids) leaves the
+  // steady solution as it is (17^3 to the last digit), but with it the 33^3 grid does not settle
+  // (|dv/dt| 0.05-0.08 after 575 steps; settled after 229 with one: docs/flow-solver.md, defect 5).
+  o.nonorthogonal_sweeps = 1;
   IncompressibleFlow3d flow(mesh, sides, o);
   flow.set_source([m](const Vector3d& x, double) { return m.source(x); });
   int steps = 0;
@@ -163,14 +167,12 @@ TEST_CASE("a 3D manufactured solution on a warped cube converges at second order
 }
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {
-  // The issue's targets, with the near-wall correction (near_wall_closed). Measured 2026-12-18:
-  // velocity L2 2.02, max 2.06 (met); pressure L2 0.86, max 0.14: the 33^3 grid did not settle in
-  // 2000 steps (|dv/dt| ~ 0.05-0.1 after 150; nor without the correction, ~0.04 after 175), so its
-  // pressure (max error 0.157 on an edge, L2 0.0060) is not the converged one. Without the
-  // correction (2026-12-15): 2.00, 1.87, 1.94, 1.00 with 0.11 on an edge; before the first
-  // moments 1.895 and pressure max 1.14 with 0.28 at a corner. 25^3 settles in 78 steps: pressure
-  // max 0.106, L2 0.0044 (0.142, 0.0053 without the edges' correction). The checks fail until
-  // the 33^3 grid settles with second-order pressure (docs/flow-solver.md, known defects 1, 4).
+  // The issue's targets, with the near-wall correction (near_wall_closed). Measured 2026-12-18
+  // (33^3 settled in 134 steps): velocity L2 2.03, max 2.06; pressure L2 2.20, max 1.17 (errors
+  // 0.173 -> 0.077, on an edge of the cube: known defect 4's remainder, docs/flow-solver.md), so
+  // the pressure max check fails. Without the correction: velocity max 1.87, pressure L2 1.94, max
+  // 1.00 (0.11 on an edge); before the boundary fluxes' first moments pressure max 1.14 with 0.28
+  // at a corner.
   const Orders o = manufactured_orders(17, 33);
   WARN("observed orders 17^3 -> 33^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max << ", L2 " << o.p_l2);
   CHECK(o.v_l2 >= 1.9);
