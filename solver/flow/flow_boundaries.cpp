@@ -130,25 +130,19 @@ double IncompressibleFlow<D>::near_wall_pressure_outflow(const std::vector<doubl
 // In a closed domain the near-wall rows' pressure part s = w^T p (near_wall_pressure_outflow)
 // is spread by volume as the boundary's remainder is: the rows other than the level node's are
 // A p = b - u s, u_k = V_k / V. With y the solution of A y = b (just solved, in p_) and z that of
-// A z = u (once per matrix), p = y - s z with s = w^T y / (1 + w^T z) (Sherman-Morrison; lagged
-// by a corrector instead, s made the closed square's pressure oscillate at its level node).
-// Returns the pressure iterations it took.
+// A z = u, z = -x / V with x the volume response (from zero each step: a restart repeats it),
+// p = y - s z with s = w^T y / (1 + w^T z) (Sherman-Morrison; lagged by a corrector instead, s
+// made the closed square's pressure oscillate at its level node). Returns the pressure
+// iterations it took.
 template <int D>
 int IncompressibleFlow<D>::spread_near_wall_pressure(bool first) {
-  const std::size_t lo = part_->first(), hi = part_->last();
   int iterations = 0;
   if (first) {
-    std::vector<double> u(hi - lo, 0.0), z(hi - lo, 0.0);  // z from zero each step: a restart repeats it
-    for (std::size_t k = lo; k < hi; ++k)
-      if (!pressure_fixed_[k]) u[k - lo] = mesh_.volume(k) / total_volume_;
-    iterations = solve(pressure_solver_, pressure_matrix_, u, z, false, "pressure").iterations;
-    wall_response_.assign(mesh_.nodes(), 0.0);
-    set_owned_part(wall_response_, z);
-    part_->exchange({&wall_response_});
-    wall_response_outflow_ = near_wall_pressure_outflow(wall_response_);
+    iterations = solve_volume_response(true);
+    response_outflow_ = near_wall_pressure_outflow(volume_response_) / total_volume_;  // -w^T z
   }
-  const double s = near_wall_pressure_outflow(p_) / (1 + wall_response_outflow_);
-  for (std::size_t k = 0; k < p_.size(); ++k) p_[k] -= s * wall_response_[k];
+  const double s = near_wall_pressure_outflow(p_) / (1 - response_outflow_);
+  for (std::size_t k = 0; k < p_.size(); ++k) p_[k] += s * volume_response_[k] / total_volume_;
   return iterations;
 }
 

@@ -60,6 +60,21 @@ std::vector<std::pair<std::size_t, double>> IncompressibleFlow<D>::pressure_colu
   return {overset_.donors.begin() + static_cast<long>(overset_.donor_start[r]), overset_.donors.begin() + static_cast<long>(overset_.donor_start[r + 1])};
 }
 
+// volume_response_ = x with A x = -V_k on the field rows whose pressure is solved (the response
+// to a uniform source; once per matrix), from the last one or from zero. Returns the iterations.
+template <int D>
+int IncompressibleFlow<D>::solve_volume_response(bool from_zero) {
+  const std::size_t lo = part_->first(), hi = part_->last();
+  std::vector<double> b(hi - lo, 0.0), x = from_zero || volume_response_.empty() ? std::vector<double>(hi - lo, 0.0) : owned_part(volume_response_);
+  for (std::size_t k = lo; k < hi; ++k)
+    if (field(k) && !pressure_fixed_[k]) b[k - lo] = -mesh_.volume(k);
+  const int iterations = solve(pressure_solver_, pressure_matrix_, b, x, false, "pressure").iterations;
+  volume_response_.assign(mesh_.nodes(), 0.0);
+  set_owned_part(volume_response_, x);
+  part_->exchange({&volume_response_});
+  return iterations;
+}
+
 // A closed domain's pressure is fixed at one node (its level), whose continuity is then not
 // solved. On one grid the continuity rows sum to the boundary's net flux, spread by volume, so the
 // level node's row holds by itself. On overset grids they do not sum to zero (fluxes into
@@ -70,17 +85,8 @@ std::vector<std::pair<std::size_t, double>> IncompressibleFlow<D>::pressure_colu
 // pressure iterations it took.
 template <int D>
 int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>& predicted, double level_source, bool first) {
-  const std::size_t lo = part_->first(), hi = part_->last();
-  int iterations = 0;
-  if (first) {
-    std::vector<double> b(hi - lo, 0.0), x = level_response_.empty() ? std::vector<double>(hi - lo, 0.0) : owned_part(level_response_);
-    for (std::size_t k = lo; k < hi; ++k)
-      if (field(k) && !pressure_fixed_[k]) b[k - lo] = -mesh_.volume(k);
-    iterations = solve(pressure_solver_, pressure_matrix_, b, x, false, "pressure").iterations;
-    level_response_.assign(mesh_.nodes(), 0.0);
-    set_owned_part(level_response_, x);
-    part_->exchange({&level_response_});
-  }
+  const int iterations = first ? solve_volume_response(false) : 0;
+  const std::vector<double>& level_response = volume_response_;
   // Net outflow of the level node with p_ (and the predicted fluxes), and with p_b alone.
   double out_a = 0, out_b = 0;
   if (part_->owns(level_node_)) {
@@ -90,14 +96,14 @@ int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>& pre
       const double sign = face.a == level_node_ ? 1.0 : -1.0;
       double fa = predicted[local_faces_[i]], fb = 0;
       for (std::size_t t = term_start_[i]; t < term_start_[i + 1]; ++t)
-        fa += term_value_[t] * p_[terms_[t].node], fb += term_value_[t] * level_response_[terms_[t].node];
+        fa += term_value_[t] * p_[terms_[t].node], fb += term_value_[t] * level_response[terms_[t].node];
       out_a += sign * fa, out_b += sign * fb;
     }
     out_a += boundary_outflow(level_node_) - level_source;
     out_b -= mesh_.volume(level_node_);
   }
   const double lambda = -part_->sum(out_a) / part_->sum(out_b);
-  for (std::size_t k = 0; k < p_.size(); ++k) p_[k] += lambda * level_response_[k];
+  for (std::size_t k = 0; k < p_.size(); ++k) p_[k] += lambda * level_response[k];
   return iterations;
 }
 
@@ -106,6 +112,7 @@ int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>& pre
   template void IncompressibleFlow<D>::set_overset(OversetNodes);                                               \
   template void IncompressibleFlow<D>::interpolate_receptors(Components&) const;                                \
   template int IncompressibleFlow<D>::balance_closed_overset(const std::vector<double>&, double, bool);        \
+  template int IncompressibleFlow<D>::solve_volume_response(bool);                                              \
   template std::vector<std::pair<std::size_t, double>> IncompressibleFlow<D>::pressure_columns(std::size_t) const;
 TOWTANK_OVERSET_MEMBERS(2)
 TOWTANK_OVERSET_MEMBERS(3)

@@ -299,8 +299,7 @@ class IncompressibleFlow {
   std::vector<std::size_t> wall_start_;  // near_wall_[i]'s pressure terms: wall_terms_[wall_start_[i], wall_start_[i + 1])
   double near_wall_pressure_outflow(const std::vector<double>& p) const;  // all ranks' rows, with pressure p
   bool closed_near_wall_ = false;        // near-wall rows in a closed domain (spread_near_wall_pressure)
-  std::vector<double> wall_response_;    // z of spread_near_wall_pressure
-  double wall_response_outflow_ = 0;     // w^T z
+  double response_outflow_ = 0;          // w^T x / V of spread_near_wall_pressure
   int spread_near_wall_pressure(bool first);
   double total_volume_ = 0;
   std::vector<BoundaryCondition<D>> patches_;
@@ -324,7 +323,8 @@ class IncompressibleFlow {
   std::vector<char> pressure_fixed_;
   bool closed_ = false;  // no outlet: the pressure level is fixed at level_node_
   std::size_t level_node_ = 0;
-  std::vector<double> level_response_;  // p_b of balance_closed_overset
+  std::vector<double> volume_response_;  // x of A x = -V (solve_volume_response): p_b of balance_closed_overset
+  int solve_volume_response(bool from_zero);
   std::vector<double> d_;                             // V / a_P of the last momentum assembly
   // The matrices' patterns never change: they are built once, and each step refills their values.
   void build_momentum_pattern();
