@@ -97,16 +97,19 @@ TEST_CASE("a sheared box's dual volumes sum to its exact volume", "[mesh3d]") {
 }
 
 // Gauss for the first moments: over a closed dual cell, sum_f (moment_f + midpoint_f area_f^T)
-// = integral of x dS^T = V I. Returns the worst deviation over the interior nodes, relative to V.
-double worst_moment_closure(const DualMesh3d& mesh) {
+// + sum_b (moment_b + x_node area_b^T) = integral of x dS^T = V I (the flux of a linear field
+// v = A x through the cell is then trace(A) V, its divergence). Returns the worst deviation over
+// the interior nodes (boundary: false) or the boundary nodes (true), relative to V.
+double worst_moment_closure(const DualMesh3d& mesh, bool boundary = false) {
   std::vector<Eigen::Matrix3d> sum(mesh.nodes(), Eigen::Matrix3d::Zero());
   for (const auto& f : mesh.faces()) {
     const Eigen::Matrix3d m = f.moment + f.midpoint * f.area.transpose();
     sum[f.a] += m, sum[f.b] -= m;
   }
+  for (const auto& e : mesh.boundary_faces()) sum[e.node] += e.moment + mesh.point(e.node) * e.area.transpose();
   double worst = 0;
   for (std::size_t n = 0; n < mesh.nodes(); ++n)
-    if (!mesh.on_boundary(n))
+    if (mesh.on_boundary(n) == boundary)
       worst = std::max(worst, (sum[n] - mesh.volume(n) * Eigen::Matrix3d::Identity()).norm() / mesh.volume(n));
   return worst;
 }
@@ -116,8 +119,15 @@ TEST_CASE("3D dual faces' first moments close each cell (Gauss) and vanish on a 
   a << 2.0, 0.3, 0.1, 0.2, 1.5, -0.2, 0.1, 0.4, 0.8;
   const DualMesh3d sheared(whole([&](double s, double t, double r) { return (a * Eigen::Vector3d(s, t, r)).eval(); }, 6, 5, 4));
   CHECK(worst_moment_closure(sheared) < 1e-12);
+  CHECK(worst_moment_closure(sheared, true) < 1e-12);
   // Non-planar dual faces (triangulated for the moment, not for the volume): O(h^2) of V.
   CHECK(worst_moment_closure(DualMesh3d(whole(warped, 9, 9, 9))) < 2e-3);
+  // The same on the curved sides, where a node's boundary pieces have different normals: 1.5e-4
+  // and 2.4e-5 (with a moment of rank one, o area^T, as the pieces' centroid gave until
+  // 2026-12-21, 0.14 and 0.080: first order, the O(h) continuity error of known defect 4).
+  const double coarse = worst_moment_closure(DualMesh3d(whole(warped, 9, 9, 9)), true), fine = worst_moment_closure(DualMesh3d(whole(warped, 17, 17, 17)), true);
+  WARN("boundary cells' moment closure, warped 9^3 / 17^3: " << coarse << " / " << fine);
+  CHECK(fine < coarse / 3.5);
   const DualMesh3d cube(whole([](double s, double t, double r) { return Eigen::Vector3d(s, t, r); }, 5, 5, 5));
   for (const auto& f : cube.faces()) {
     const bool a_inside = !cube.on_boundary(f.a), b_inside = !cube.on_boundary(f.b);

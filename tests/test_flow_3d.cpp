@@ -150,20 +150,20 @@ TEST_CASE("a uniform stream through a warped 3D grid stays uniform", "[flow3d]")
 
 TEST_CASE("a 3D manufactured solution on a warped cube converges at second order", "[flow3d][mms]") {
   // The fast version, 9^3 -> 17^3 (2 s), with the near-wall correction (FlowOptions::
-  // near_wall_closed: the cube is a closed domain). Measured: velocity L2 2.18, max 2.42; pressure
-  // L2 2.56, max 1.50, with the largest errors on 17^3 0.0062 (velocity) and 0.173 (pressure, on
-  // an edge of the cube). Without the correction: 1.95, 1.72, 2.18, 1.46 and 0.0085, 0.22; before
-  // the boundary fluxes took the faces' first moments (docs/flow-solver.md): 0.021 and 0.67 on
-  // 17^3. The max norms are not asymptotic on this pair; their bounds and the errors guard what is
-  // achieved.
+  // near_wall_closed: the cube is a closed domain). Measured (2026-12-21, with the boundary
+  // faces' full first moments and the inner faces' moments in the near-wall rows): velocity L2
+  // 2.17, max 2.03; pressure L2 2.70, max 2.02, with the largest errors on 17^3 0.0063 (velocity)
+  // and 0.091 (pressure, beside a corner of the cube). Before (2026-12-18): 2.18, 2.42, 2.56, 1.50
+  // and 0.0062, 0.173 (on an edge, known defect 4); before the cut faces' first moments
+  // (2026-12-15): 0.021 and 0.67 on 17^3. The bounds and the errors guard what is achieved.
   // scripts/validate.sh mms3d runs the 17^3 -> 33^3 pair.
   const Orders o = manufactured_orders(9, 17);
   CHECK(o.v_l2 >= 1.9);
   CHECK(o.p_l2 >= 1.8);
-  CHECK(o.v_max >= 2.2);
-  CHECK(o.p_max >= 1.4);
+  CHECK(o.v_max >= 1.9);
+  CHECK(o.p_max >= 1.8);
   CHECK(o.fine.v_max < 0.007);
-  CHECK(o.fine.p_max < 0.19);
+  CHECK(o.fine.p_max < 0.1);
 }
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {

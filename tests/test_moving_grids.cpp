@@ -69,7 +69,7 @@ void require_same_geometry(const DualMesh<D>& a, const DualMesh<D>& b) {
   REQUIRE(a.boundary_faces().size() == b.boundary_faces().size());
   for (std::size_t e = 0; e < a.boundary_faces().size(); ++e) {
     REQUIRE((a.boundary_faces()[e].area - b.boundary_faces()[e].area).norm() < tol);
-    REQUIRE((a.boundary_faces()[e].offset - b.boundary_faces()[e].offset).norm() < tol);
+    REQUIRE((a.boundary_faces()[e].moment - b.boundary_faces()[e].moment).norm() < tol);
   }
   for (int blk = 0; blk < a.block_count(); ++blk)
     for (std::size_t q = 0; q < a.block_points(blk).size(); ++q) REQUIRE((a.block_points(blk)[q] - b.block_points(blk)[q]).norm() < tol);

@@ -90,7 +90,11 @@ void IncompressibleFlow<D>::find_near_wall_weights() {
       const Vector d = mesh_.point(other) - mesh_.point(wall), s = 0.25 * (side == 0 ? face.area : Vector(-face.area));
       add_weight(row.weights, wall, s);
       add_weight(row.weights, other, Vector(-s));
-      for (const auto& [m, w] : mesh_.wall_gradient_stencil(wall)) add_weight(row.weights, m, Vector(w.dot(d) * s));
+      // An inner face is not cut, but on a curved or stretched grid its centroid is O(h^2) off its
+      // edge's midpoint; inside, the opposite face's offset cancels it.
+      const double out = side == 0 ? 1.0 : -1.0;
+      for (const auto& [m, w] : mesh_.wall_gradient_stencil(wall))
+        add_weight(row.weights, m, Vector(w.dot(d) * s + (cut ? Vector::Zero() : Vector(out * (face.moment.transpose() * w)))));
     }
   }
 }
@@ -242,8 +246,8 @@ void IncompressibleFlow<D>::update_boundary_fluxes(std::size_t first, std::size_
     else if (bc.kind == Kind::Wall) flux_b_[e] = f.area.dot(bc.velocity_of(mesh_.point(f.node), t) + grid_velocity_at(f.node));
     else {
       Vector v = boundary_face_given(f) ? bc.velocity_of(mesh_.point(f.node), t) : velocity_at(f.node);
-      for (std::size_t c = 0; c < D; ++c) v[static_cast<int>(c)] += boundary_gradient(c, f.node).dot(f.offset);
       flux_b_[e] = f.area.dot(v);
+      for (std::size_t c = 0; c < D; ++c) flux_b_[e] += boundary_gradient(c, f.node).dot(f.moment.col(static_cast<int>(c)));
     }
   }
 }

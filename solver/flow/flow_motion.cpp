@@ -74,7 +74,8 @@ void IncompressibleFlow<D>::move_grids(std::vector<GridVelocity> per_block, std:
     }
     for (const auto& e : mesh_.boundary_faces()) {
       const GridVelocity& g = block_motion_[static_cast<std::size_t>(mesh_.owner_block(e.node))];
-      grid_flux_b_.push_back(g.at(in_space<D>(Vector(mesh_.point(e.node) + e.offset))).template head<D>().dot(e.area));
+      const Eigen::Matrix<double, D, D> w = g.gradient().template topLeftCorner<D, D>();
+      grid_flux_b_.push_back(g.at(in_space<D>(mesh_.point(e.node))).template head<D>().dot(e.area) + (w * e.moment).trace());
     }
   }
   refresh_geometry();

@@ -30,12 +30,6 @@ Eigen::Vector3d loop_area(const Eigen::Vector3d& a, const Eigen::Vector3d& b, co
   return 0.5 * (c - a).cross(d - b);
 }
 
-// The area-weighted centroid of the loop a -> b -> c -> d, as the triangles (a, b, c) and (a, c, d).
-Eigen::Vector3d quad_centroid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
-  const double s1 = (b - a).cross(c - a).norm(), s2 = (c - a).cross(d - a).norm();
-  return ((a + b + c) * s1 + (a + c + d) * s2) / (3 * (s1 + s2));
-}
-
 // The first moment about a of the loop a -> b -> c -> d, as the triangles (a, b, c) and
 // (a, c, d): sum of (centroid - a) area^T.
 Eigen::Matrix3d loop_moment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
@@ -289,24 +283,23 @@ void DualMesh<D>::build_faces(std::unordered_map<std::uint64_t, std::size_t>& fa
   }
 }
 
-// Boundary pieces with the same node and patch summed, sorted by node and patch.
-// The pieces' offsets are their centroids' from the node; the sum's, their mean weighted by |area|.
+// Boundary pieces with the same node and patch summed (areas and first moments about the node),
+// sorted by node and patch.
 template <int D>
 void DualMesh<D>::add_boundary(std::vector<BoundaryFace>& pieces) {
   struct Sum {
-    Vector area = Vector::Zero(), moment = Vector::Zero();
-    double size = 0;
+    Vector area = Vector::Zero();
+    Matrix moment = Matrix::Zero();
   };
   std::map<std::pair<std::size_t, int>, Sum> sum;
   for (const BoundaryFace& e : pieces) {
     Sum& s = sum[std::pair{e.node, e.patch}];
     s.area += e.area;
-    s.moment += e.area.norm() * e.offset;
-    s.size += e.area.norm();
+    s.moment += e.moment;
   }
   boundary_start_.assign(nodes() + 1, 0);
   for (const auto& [key, s] : sum) {
-    boundary_.push_back({key.first, key.second, s.area, s.size > 0 ? Vector(s.moment / s.size) : Vector::Zero()});
+    boundary_.push_back({key.first, key.second, s.area, s.moment});
     ++boundary_start_[key.first + 1];
   }
   std::partial_sum(boundary_start_.begin(), boundary_start_.end(), boundary_start_.begin());
@@ -354,7 +347,9 @@ void DualMesh<2>::build_duals() {
           turning[f] += faces_[f].a == p ? 1 : -1;
           if (edge_side[k] >= 0) {
             const int patch = sides * b + edge_side[k];
-            half_edges.push_back({f, {p, patch, right_normal(xp, m), 0.5 * (m - xp)}, {next, patch, right_normal(m, xnext), 0.5 * (m - xnext)}});
+            // each half edge is straight: its moment about its node is (centroid - node) area^T
+            const Eigen::Vector2d out_p = right_normal(xp, m), out_next = right_normal(m, xnext);
+            half_edges.push_back({f, {p, patch, out_p, 0.5 * (m - xp) * out_p.transpose()}, {next, patch, out_next, 0.5 * (m - xnext) * out_next.transpose()}});
           }
         }
       }
@@ -488,7 +483,7 @@ void DualMesh<3>::build_duals() {
                   const Eigen::Vector3d area = sign * loop_area(x0, x1, centroid, x3);
                   const std::size_t n = corner[(s << d) | (t1 << d1) | (t2 << d2)];
                   side.key[static_cast<std::size_t>(2 * t1 + t2)] = n;
-                  side.quarters[static_cast<std::size_t>(2 * t1 + t2)] = {n, patch, area, quad_centroid(x0, x1, centroid, x3) - x0};
+                  side.quarters[static_cast<std::size_t>(2 * t1 + t2)] = {n, patch, area, sign * loop_moment(x0, x1, centroid, x3)};
                 }
               std::sort(side.key.begin(), side.key.end());
               ++side_count[side.key];

@@ -75,14 +75,17 @@ class DualMesh {
     Vector edge;
     Matrix moment;
   };
-  // The outward boundary area of `node` on `patch`, and the offset from the node to the area's
-  // centroid (nonzero where the area lies on one side of the node: at a box's edges and corners,
-  // and on stretched or curved sides).
+  // The outward boundary area of `node` on `patch` and its first moment about the node,
+  // moment = integral over the area of (x - point(node)) dS^T, so that the flux of a linear field
+  // is v(node) . area + sum_i grad(v_i) . moment.col(i). It is O(h) times the area where the area
+  // lies on one side of the node (a box's edges and corners, stretched sides); on a curved side
+  // the pieces' normals differ, and it is not (centroid - node) area^T: that misses O(h^2 kappa)
+  // of the area (known defect 4, docs/flow-solver.md).
   struct BoundaryFace {
     std::size_t node;
     int patch;
     Vector area;
-    Vector offset;
+    Matrix moment;
   };
   // An edge neighbour of a node, with the edge vector to it.
   struct Neighbour {

@@ -92,7 +92,7 @@ void DualMesh<D>::place(const std::vector<RigidTransform>& placement) {
   for (std::size_t e = 0; e < boundary_.size(); ++e) {
     const Matrix& q = rot[block_of(boundary_[e].node)];
     boundary_[e].area = q * ref.boundary[e].area;
-    boundary_[e].offset = q * ref.boundary[e].offset;
+    boundary_[e].moment = q * ref.boundary[e].moment * q.transpose();
   }
   for (auto& [n, stencil] : wall_stencils_) {
     const Stencil& r = ref.wall_stencils.at(n);
