@@ -153,7 +153,7 @@ TEST_CASE("a 3D manufactured solution on a warped cube converges at second order
   // near_wall_closed: the cube is a closed domain). Measured (2026-12-21, with the boundary
   // faces' full first moments and the inner faces' moments in the near-wall rows): velocity L2
   // 2.17, max 2.03; pressure L2 2.70, max 2.02, with the largest errors on 17^3 0.0063 (velocity)
-  // and 0.091 (pressure, beside a corner of the cube). Before (2026-12-18): 2.18, 2.42, 2.56, 1.50
+  // and 0.091 (pressure, on an edge next to a corner). Before (2026-12-18): 2.18, 2.42, 2.56, 1.50
   // and 0.0062, 0.173 (on an edge, known defect 4); before the cut faces' first moments
   // (2026-12-15): 0.021 and 0.67 on 17^3. The bounds and the errors guard what is achieved.
   // scripts/validate.sh mms3d runs the 17^3 -> 33^3 pair.
@@ -167,12 +167,11 @@ TEST_CASE("a 3D manufactured solution on a warped cube converges at second order
 }
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {
-  // The issue's targets, with the near-wall correction (near_wall_closed). Measured 2026-12-18
-  // (33^3 settled in 134 steps): velocity L2 2.03, max 2.06; pressure L2 2.20, max 1.17 (errors
-  // 0.173 -> 0.077, on an edge of the cube: known defect 4's remainder, docs/flow-solver.md), so
-  // the pressure max check fails. Without the correction: velocity max 1.87, pressure L2 1.94, max
-  // 1.00 (0.11 on an edge); before the boundary fluxes' first moments pressure max 1.14 with 0.28
-  // at a corner.
+  // The issue's targets, with the near-wall correction (near_wall_closed). Measured 2026-12-21
+  // (33^3 settled in 128 steps): velocity L2 2.01, max 1.897; pressure L2 2.34, max 1.78 (errors
+  // 0.0907 -> 0.0265, on an edge next to a corner of the cube), so both max checks fail by a little. Before
+  // the boundary faces' full first moments (2026-12-18): velocity max 2.06, pressure L2 2.20, max
+  // 1.17 (0.173 -> 0.077 on an edge: known defect 4, docs/flow-solver.md).
   const Orders o = manufactured_orders(17, 33);
   WARN("observed orders 17^3 -> 33^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max << ", L2 " << o.p_l2);
   CHECK(o.v_l2 >= 1.9);

@@ -55,7 +55,8 @@ void IncompressibleFlow<D>::find_cut_faces() {
 // The weights s_m of the near-wall correction of each owned boundary node with a velocity
 // condition (correct_pressure: its continuity row takes sum_m s_m . v_m): over its inner faces
 // to inside nodes b, S_out (G_a . d - (v_b - v_a)) / 4 with G_a the boundary gradient
-// (second order) and d = x_b - x_a, the velocity's curvature along the edge that avg(v) misses.
+// (second order) and d = x_b - x_a, the velocity's curvature along the edge that avg(v) misses,
+// plus the face's linear part, sum_c G_a,c . M_out.col(c) with its first moment M_out.
 // A node with no inner face (a box's edge or corner) takes it over its cut faces instead: none of
 // its faces has an opposite, and the wall face opposite each is exact (a wall node's cut faces
 // come in opposite pairs whose misses cancel, as inside). The correction is a row's, not a face's,
