@@ -463,21 +463,25 @@ TEST_CASE("BDF2 with PISO converges at second order in time on a uniform grid", 
 
 TEST_CASE("on a skewed grid two outer iterations are second order in time", "[flow2d][mms][time]") {
   // The non-orthogonal diffusion re-evaluated in a second predictor solve (nonorthogonal_sweeps 2,
-  // the default) and the time-consistent pressure smoothing (an option): 2.23, 2.08 with two outer
-  // iterations. With the defaults: 2.21, 1.47 with two, 1.33, 1.18 with one, the differences 3-4
-  // times smaller than with one sweep, the non-orthogonal diffusion from v^n (1.53, 1.60 and
-  // 0.97, 0.97: known defect 5, docs/flow-solver.md). What the last pair keeps from 2 without the
-  // option is the smoothing's own dependence on dt (D = V / a_P).
+  // the default) and before every corrector (nonorthogonal_in_correctors, the default), with the
+  // time-consistent pressure smoothing (an option): 2.36, 2.12 with two outer iterations. With the
+  // defaults: 2.33, 1.23 with two (differences 0.0049, 0.00097, 0.00041), 1.27, 1.03 with one
+  // (0.0104, 0.0043, 0.0021). Without re-evaluating before the correctors (until 2026-12-21) the
+  // orders were 2.21, 1.47 and 1.33, 1.18, but the differences larger (0.0053, 0.0012, 0.00042 and
+  // 0.0139, 0.0055, 0.0024): the finest pair is the same, and what it keeps from 2 is the
+  // smoothing's own first-order dependence on dt (D = V / a_P), which the option removes. With one
+  // sweep (the predictor's non-orthogonal diffusion from v^n): 2.03, 1.81 and 1.54, 0.98, the
+  // differences at the finest pair 1.0 and 1.9 times those of two sweeps; known defect 5, docs/flow-solver.md).
   const DualMesh2d mesh(skewed_block(33, 33));
   const auto [first, second] = temporal_orders(mesh, 2, true);
   CHECK(first > 1.95);
   CHECK(second > 1.95);
   const auto [first_default, second_default] = temporal_orders(mesh, 2);
   CHECK(first_default > 2.0);
-  CHECK(second_default > 1.4);
+  CHECK(second_default > 1.15);
   const auto [first_one, second_one] = temporal_orders(mesh, 1);
-  CHECK(first_one > 1.25);
-  CHECK(second_one > 1.1);
+  CHECK(first_one > 1.2);
+  CHECK(second_one > 0.95);
 }
 
 namespace {

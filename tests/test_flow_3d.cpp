@@ -78,7 +78,7 @@ struct Errors {
 // The pseudo-time step keeps nu dt / h_min^2 <= 16 (h_min ~ 0.4 / (n - 1) where the grid is
 // finest): at 0.1 the 33^3 grid has 64, and the near-wall mode of known defect 1 keeps it from
 // settling (|dv/dt| ~ 0.02 after 400 steps).
-Errors manufactured_errors(int n, double nu, bool near_wall_closed) {
+Errors manufactured_errors(int n, double nu, bool near_wall_closed, bool nonorthogonal_in_correctors = true) {
   const DualMesh3d mesh(block_of(n, warped));
   const Manufactured m{nu};
   std::vector<BoundaryCondition3d> sides(6, BoundaryCondition3d::inlet(std::function<Vector3d(const Vector3d&)>(Manufactured::velocity)));
@@ -86,9 +86,12 @@ Errors manufactured_errors(int n, double nu, bool near_wall_closed) {
   FlowOptions o = tight(1 / nu, std::min(0.1, 16 * h_min * h_min / nu));
   o.near_wall_closed = near_wall_closed;
   // One predictor sweep: the second (the default, for time accuracy on skewed grids) leaves the
-  // steady solution as it is (17^3 to the last digit), but with it the 33^3 grid does not settle
-  // (|dv/dt| 0.05-0.08 after 575 steps; settled after 229 with one: docs/flow-solver.md, defect 5).
+  // steady solution as it is (17^3 to the last digit) and costs a momentum solve. With two, the
+  // 33^3 grid settles (in 176 steps) only since the non-orthogonal diffusion is re-evaluated before
+  // every corrector (FlowOptions::nonorthogonal_in_correctors): without that, |dv/dt| stayed at
+  // 0.05-0.1 after 575 steps (docs/flow-solver.md, known defect 5).
   o.nonorthogonal_sweeps = 1;
+  o.nonorthogonal_in_correctors = nonorthogonal_in_correctors;
   IncompressibleFlow3d flow(mesh, sides, o);
   flow.set_source([m](const Vector3d& x, double) { return m.source(x); });
   int steps = 0;
@@ -164,6 +167,16 @@ TEST_CASE("a 3D manufactured solution on a warped cube converges at second order
   CHECK(o.p_max >= 1.8);
   CHECK(o.fine.v_max < 0.007);
   CHECK(o.fine.p_max < 0.1);
+}
+
+TEST_CASE("re-evaluating the non-orthogonal diffusion before the correctors leaves a steady state as it is", "[flow3d][mms]") {
+  // FlowOptions::nonorthogonal_in_correctors changes the step map, not its fixed point: the same
+  // steady solution on the warped 9^3 cube (to the steady tolerance, |dv/dt| < 1e-9).
+  const Errors with = manufactured_errors(9, 0.1, true, true), without = manufactured_errors(9, 0.1, true, false);
+  CHECK(with.v_max == Approx(without.v_max).epsilon(1e-6));
+  CHECK(with.p_max == Approx(without.p_max).epsilon(1e-6));
+  CHECK(with.v_l2 == Approx(without.v_l2).epsilon(1e-6));
+  CHECK(with.p_l2 == Approx(without.p_l2).epsilon(1e-6));
 }
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {

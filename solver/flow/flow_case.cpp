@@ -148,6 +148,10 @@ config::SectionSpec solver_spec() {
                     "momentum predictor solves per outer iteration on a non-orthogonal grid, each after the first with the non-orthogonal "
                     "diffusion of the one before (1: that diffusion from the last step's velocity, first order in time)")
                 .at_least(1).at_most(10).with_default(2LL),
+            boolean("nonorthogonal_in_correctors",
+                    "the non-orthogonal diffusion re-evaluated before every PISO corrector from the latest velocity (false: from the "
+                    "predictor's; large steps on skewed grids may then not settle)")
+                .with_default(true),
             boolean("time_consistent_smoothing",
                     "the face fluxes' pressure smoothing (Rhie-Chow) keeps its values of the last two steps in the time derivative (Choi 1999): "
                     "a steady state hardly depends on the time step; more damping of unsteady flow on coarse grids")
@@ -281,6 +285,7 @@ FlowOptions flow_options(const config::Section& c) {
   o.corrector_tolerance = s.get_real("corrector_tolerance");
   o.outer_iterations = static_cast<int>(s.get_int("outer_iterations"));
   o.nonorthogonal_sweeps = static_cast<int>(s.get_int("nonorthogonal_sweeps"));
+  o.nonorthogonal_in_correctors = s.get_bool("nonorthogonal_in_correctors");
   o.time_consistent_smoothing = s.get_bool("time_consistent_smoothing");
   o.near_wall_curvature = s.get_bool("near_wall_curvature");
   o.near_wall_closed = s.get_bool("near_wall_closed");

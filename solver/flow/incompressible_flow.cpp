@@ -704,6 +704,7 @@ StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& bef
     for (int c = 0; c < opt_.max_correctors; ++c) {
       Components before;
       for (std::size_t q = 0; q < D; ++q) before[q] = owned_part(vel_[q]);
+      if (opt_.nonorthogonal_in_correctors && nonorthogonal_) update_nonorthogonal(m);  // H(v) of the latest v
       report.pressure_iterations += correct_pressure(m, c == 0);
       ++report.correctors;
       if (c + 1 < opt_.correctors) continue;

@@ -119,6 +119,11 @@ struct FlowOptions {
   // takes the non-orthogonal diffusion from the velocity of the one before (from v^n alone it is
   // first order in time: known defect 5). Orthogonal meshes solve once whatever this says.
   int nonorthogonal_sweeps = 2;
+  // ... and re-evaluated before every PISO corrector from the velocity of the one before, so that
+  // it is part of H(v) as the neighbours' terms are. From the predictor's velocity alone the step
+  // map did not contract at large nu dt / h^2 on strongly skewed cells: the 3D manufactured
+  // solution on 33^3 (two sweeps) and 41^3 (one) did not settle (known defect 5).
+  bool nonorthogonal_in_correctors = true;
   // The face flux's pressure smoothing D_f alpha_f [(p_b - p_a) - d . avg(G p)] carries its values
   // of t^n and t^(n-1) through the time derivative of the averaged velocities (Choi 1999): a
   // steady state then hardly depends on the time step, and two outer iterations are second order
