@@ -75,15 +75,15 @@ struct Errors {
   std::string where;
 };
 
-// The pseudo-time step keeps nu dt / h_min^2 <= 16 (h_min ~ 0.4 / (n - 1) where the grid is
-// finest): at 0.1 the 33^3 grid has 64, and the near-wall mode of known defect 1 keeps it from
-// settling (|dv/dt| ~ 0.02 after 400 steps).
+// The pseudo-time step keeps nu dt / h_min^2 <= 8 (h_min ~ 0.4 / (n - 1) where the grid is
+// finest): at 16 the 41^3 grid does not settle (|dv/dt| 0.02-0.18, known defect 5), at 64 the
+// 33^3 grid (|dv/dt| ~ 0.02 after 400 steps, known defect 1).
 Errors manufactured_errors(int n, double nu, bool near_wall_closed, bool nonorthogonal_in_correctors = true) {
   const DualMesh3d mesh(block_of(n, warped));
   const Manufactured m{nu};
   std::vector<BoundaryCondition3d> sides(6, BoundaryCondition3d::inlet(std::function<Vector3d(const Vector3d&)>(Manufactured::velocity)));
   const double h_min = 0.4 / (n - 1);
-  FlowOptions o = tight(1 / nu, std::min(0.1, 16 * h_min * h_min / nu));
+  FlowOptions o = tight(1 / nu, std::min(0.1, 8 * h_min * h_min / nu));
   o.near_wall_closed = near_wall_closed;
   // One predictor sweep: the second (the default, for time accuracy on skewed grids) leaves the
   // steady solution as it is (17^3 to the last digit) and costs a momentum solve. With two, the
@@ -154,9 +154,10 @@ TEST_CASE("a uniform stream through a warped 3D grid stays uniform", "[flow3d]")
 TEST_CASE("a 3D manufactured solution on a warped cube converges at second order", "[flow3d][mms]") {
   // The fast version, 9^3 -> 17^3 (2 s), with the near-wall correction (FlowOptions::
   // near_wall_closed: the cube is a closed domain). Measured (2026-12-21, with the boundary
-  // faces' full first moments and the inner faces' moments in the near-wall rows): velocity L2
-  // 2.17, max 2.03; pressure L2 2.70, max 2.02, with the largest errors on 17^3 0.0063 (velocity)
-  // and 0.091 (pressure, on an edge next to a corner). Before (2026-12-18): 2.18, 2.42, 2.56, 1.50
+  // faces' full first moments and the inner faces' moments in the near-wall rows, nu dt / h_min^2
+  // <= 8): velocity L2 2.17, max 2.03; pressure L2 2.67, max 1.99, with the largest errors on 17^3
+  // 0.0063 (velocity) and 0.093 (pressure, on an edge next to a corner); at <= 16 2.17, 2.03,
+  // 2.70, 2.02 and 0.0063, 0.091. Before (2026-12-18): 2.18, 2.42, 2.56, 1.50
   // and 0.0062, 0.173 (on an edge, known defect 4); before the cut faces' first moments
   // (2026-12-15): 0.021 and 0.67 on 17^3. The bounds and the errors guard what is achieved.
   // scripts/validate.sh mms3d runs the 17^3 -> 33^3 pair.
@@ -181,12 +182,29 @@ TEST_CASE("re-evaluating the non-orthogonal diffusion before the correctors leav
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {
   // The issue's targets, with the near-wall correction (near_wall_closed). Measured 2026-12-21
-  // (33^3 settled in 128 steps): velocity L2 2.01, max 1.897; pressure L2 2.34, max 1.78 (errors
-  // 0.0907 -> 0.0265, on an edge next to a corner of the cube), so both max checks fail by a little. Before
-  // the boundary faces' full first moments (2026-12-18): velocity max 2.06, pressure L2 2.20, max
-  // 1.17 (0.173 -> 0.077 on an edge: known defect 4, docs/flow-solver.md).
+  // (nu dt / h_min^2 <= 8; 33^3 settled in 390 steps): velocity L2 2.01, max 1.896; pressure L2
+  // 2.36, max 1.79 (errors 0.0930 -> 0.0269), so both max checks fail by a little. At <= 16:
+  // 2.01, 1.897, 2.34, 1.78. The largest pressure error of 33^3 and 41^3 is on the edge i = n-1,
+  // j = 0, two nodes from the corner; there e / h^2 is 20.4, 24.8, 27.5, 29.4 on 17, 25, 33 and
+  // 41^3, which 35.4 - 240 h fits to 2.5 %: second order with a large h^3 term, so the pair orders
+  // there (1.51, 1.64, 1.70) still rise (docs/flow-solver.md, "3D"). Before the boundary faces'
+  // full first moments (2026-12-18): velocity max 2.06, pressure L2 2.20, max 1.17 (0.173 ->
+  // 0.077 on an edge: known defect 4).
   const Orders o = manufactured_orders(17, 33);
   WARN("observed orders 17^3 -> 33^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max << ", L2 " << o.p_l2);
+  CHECK(o.v_l2 >= 1.9);
+  CHECK(o.v_max >= 1.9);
+  CHECK(o.p_l2 >= 1.8);
+  CHECK(o.p_max >= 1.8);
+}
+
+TEST_CASE("a 3D manufactured solution, 21^3 -> 41^3", "[.][mms3d_fine]") {
+  // About an hour on one core (41^3 settles in about 650 steps at nu dt / h_min^2 = 8; at 16 it
+  // does not: known defect 5). Measured 2026-12-21: velocity max 0.00411 -> 0.00109 (order
+  // 1.91), L2 0.00174 -> 0.000437 (1.99); pressure max 0.0619 -> 0.0184 (1.75, on the edge of the
+  // test above), L2 0.00538 -> 0.00112 (2.27): the pressure max check fails.
+  const Orders o = manufactured_orders(21, 41);
+  WARN("observed orders 21^3 -> 41^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max << ", L2 " << o.p_l2);
   CHECK(o.v_l2 >= 1.9);
   CHECK(o.v_max >= 1.9);
   CHECK(o.p_l2 >= 1.8);
