@@ -131,6 +131,17 @@ Orders manufactured_orders(int coarse_n, int fine_n, bool near_wall_closed = tru
   return o;
 }
 
+// The issue's targets on one pair: velocity orders >= 1.9, pressure >= 1.8 (L2 and max).
+void check_issue_targets(int coarse_n, int fine_n) {
+  const Orders o = manufactured_orders(coarse_n, fine_n);
+  WARN("observed orders " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max
+                          << ", L2 " << o.p_l2);
+  CHECK(o.v_l2 >= 1.9);
+  CHECK(o.v_max >= 1.9);
+  CHECK(o.p_l2 >= 1.8);
+  CHECK(o.p_max >= 1.8);
+}
+
 }  // namespace
 
 TEST_CASE("a uniform stream through a warped 3D grid stays uniform", "[flow3d]") {
@@ -190,12 +201,7 @@ TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {
   // there (1.51, 1.64, 1.70) still rise (docs/flow-solver.md, "3D"). Before the boundary faces'
   // full first moments (2026-12-18): velocity max 2.06, pressure L2 2.20, max 1.17 (0.173 ->
   // 0.077 on an edge: known defect 4).
-  const Orders o = manufactured_orders(17, 33);
-  WARN("observed orders 17^3 -> 33^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max << ", L2 " << o.p_l2);
-  CHECK(o.v_l2 >= 1.9);
-  CHECK(o.v_max >= 1.9);
-  CHECK(o.p_l2 >= 1.8);
-  CHECK(o.p_max >= 1.8);
+  check_issue_targets(17, 33);
 }
 
 TEST_CASE("a 3D manufactured solution, 21^3 -> 41^3", "[.][mms3d_fine]") {
@@ -203,12 +209,7 @@ TEST_CASE("a 3D manufactured solution, 21^3 -> 41^3", "[.][mms3d_fine]") {
   // does not: known defect 5). Measured 2026-12-21: velocity max 0.00411 -> 0.00109 (order
   // 1.91), L2 0.00174 -> 0.000437 (1.99); pressure max 0.0619 -> 0.0184 (1.75, on the edge of the
   // test above), L2 0.00538 -> 0.00112 (2.27): the pressure max check fails.
-  const Orders o = manufactured_orders(21, 41);
-  WARN("observed orders 21^3 -> 41^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max << ", L2 " << o.p_l2);
-  CHECK(o.v_l2 >= 1.9);
-  CHECK(o.v_max >= 1.9);
-  CHECK(o.p_l2 >= 1.8);
-  CHECK(o.p_max >= 1.8);
+  check_issue_targets(21, 41);
 }
 
 TEST_CASE("a 3D run restored from a checkpoint continues exactly as the uninterrupted run", "[flow3d][restart]") {
