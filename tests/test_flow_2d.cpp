@@ -438,8 +438,11 @@ double max_difference(const std::vector<Eigen::Vector2d>& a, const std::vector<E
 
 // On one grid the spatial error is the same for every step: the differences between the
 // solutions at dt, dt/2, dt/4 and dt/8 (to t = 0.48, Re 10) are the temporal error alone, and
-// shrink by 2^p. Returns the two finer ratios' orders.
-std::pair<double, double> temporal_orders(const DualMesh2d& mesh, int outer_iterations, bool time_consistent_smoothing = false) {
+// shrink by 2^p. Returns the two finer ratios' orders and the finest difference.
+struct TemporalOrders {
+  double first, second, finest;
+};
+TemporalOrders temporal_orders(const DualMesh2d& mesh, int outer_iterations, bool time_consistent_smoothing = false) {
   FlowOptions o;
   o.reynolds = 10;
   o.outer_iterations = outer_iterations;
@@ -449,14 +452,14 @@ std::pair<double, double> temporal_orders(const DualMesh2d& mesh, int outer_iter
   const double d12 = max_difference(v1, v2), d23 = max_difference(v2, v3), d34 = max_difference(v3, v4);
   UNSCOPED_INFO("temporal differences " << d12 << ", " << d23 << ", " << d34 << ": orders " << std::log2(d12 / d23) << ", "
                                         << std::log2(d23 / d34));
-  return {std::log2(d12 / d23), std::log2(d23 / d34)};
+  return {std::log2(d12 / d23), std::log2(d23 / d34), d34};
 }
 
 TEST_CASE("BDF2 with PISO converges at second order in time on a uniform grid", "[flow2d][mms][time]") {
   // Measured: 1.80, 1.84 (1.87, 1.88 with corrector_tolerance 1e-7; with the time-consistent
   // smoothing 1.78, 1.91 and 1.94, 2.03; 1.24, 1.20 with the convecting flux and the upwind
   // correction lagged at t^n instead of extrapolated to t^(n+1)).
-  const auto [first, second] = temporal_orders(DualMesh2d(square(33)), 1);
+  const auto [first, second, finest] = temporal_orders(DualMesh2d(square(33)), 1);
   CHECK(first > 1.75);
   CHECK(second > 1.75);
 }
@@ -473,15 +476,17 @@ TEST_CASE("on a skewed grid two outer iterations are second order in time", "[fl
   // sweep (the predictor's non-orthogonal diffusion from v^n): 2.03, 1.81 and 1.54, 0.98, the
   // differences at the finest pair 1.0 and 1.9 times those of two sweeps; known defect 5, docs/flow-solver.md).
   const DualMesh2d mesh(skewed_block(33, 33));
-  const auto [first, second] = temporal_orders(mesh, 2, true);
+  const auto [first, second, finest] = temporal_orders(mesh, 2, true);
   CHECK(first > 1.95);
   CHECK(second > 1.95);
-  const auto [first_default, second_default] = temporal_orders(mesh, 2);
+  const auto [first_default, second_default, finest_default] = temporal_orders(mesh, 2);
   CHECK(first_default > 2.0);
   CHECK(second_default > 1.15);
-  const auto [first_one, second_one] = temporal_orders(mesh, 1);
+  CHECK(finest_default < 4.5e-4);  // the error itself: 4.15e-4 (4.17e-4 before the option)
+  const auto [first_one, second_one, finest_one] = temporal_orders(mesh, 1);
   CHECK(first_one > 1.2);
   CHECK(second_one > 0.95);
+  CHECK(finest_one < 2.3e-3);  // 2.09e-3 (2.45e-3 before)
 }
 
 namespace {

@@ -122,7 +122,8 @@ struct FlowOptions {
   // ... and re-evaluated before every PISO corrector from the velocity of the one before, so that
   // it is part of H(v) as the neighbours' terms are. From the predictor's velocity alone the step
   // map did not contract at large nu dt / h^2 on strongly skewed cells: the 3D manufactured
-  // solution on 33^3 (two sweeps) and 41^3 (one) did not settle (known defect 5).
+  // solution's 33^3 grid did not settle with two sweeps at nu dt / h_min^2 = 16, and now does;
+  // 41^3 still needs 8 (known defect 5). A steady state is the same either way.
   bool nonorthogonal_in_correctors = true;
   // The face flux's pressure smoothing D_f alpha_f [(p_b - p_a) - d . avg(G p)] carries its values
   // of t^n and t^(n-1) through the time derivative of the averaged velocities (Choi 1999): a
