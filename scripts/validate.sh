@@ -22,6 +22,7 @@
 #   scripts/validate.sh sphere        sphere in a uniform stream, Re 100 (3D, steady), on three six-block
 #                                     cube-sphere grids, far field at 10 D, vs Johnson & Patel (1999)
 #   scripts/validate.sh mms3d         the 3D manufactured solution on the warped cube, 17^3 -> 33^3
+#   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (about an hour)
 #   scripts/validate.sh mms2d         the 2D manufactured solution on the unit square, 33 -> 65 -> 129
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
 set -euo pipefail
@@ -479,6 +480,8 @@ orders_test() {
 
 # The steady manufactured solution on the warped unit cube, 17^3 -> 33^3 (tests/test_flow_3d.cpp [mms3d]).
 mms3d() { orders_test mms3d "[mms3d]"; }
+# ... and 21^3 -> 41^3 (about an hour; [mms3d_fine]).
+mms3d_fine() { orders_test mms3d_fine "[mms3d_fine]"; }
 # The 2D one on the unit square, 33 -> 65 -> 129 at nu dt / h^2 = 12.8 (tests/test_flow_2d.cpp [mms2d]).
 mms2d() { orders_test mms2d "[mms2d]"; }
 
@@ -507,6 +510,7 @@ case "$name" in
   dfg_2d3) dfg_2d3 ;;
   sphere) sphere ;;
   mms3d) mms3d ;;
+  mms3d_fine) mms3d_fine ;;
   mms2d) mms2d ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms2d" >&2; exit 2 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms2d" >&2; exit 2 ;;
 esac
