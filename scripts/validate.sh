@@ -22,8 +22,9 @@
 #   scripts/validate.sh sphere        sphere in a uniform stream, Re 100 (3D, steady), on three six-block
 #                                     cube-sphere grids, far field at 10 D, vs Johnson & Patel (1999)
 #   scripts/validate.sh mms3d         the 3D manufactured solution on the warped cube, 17^3 -> 33^3
-#   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (about an hour)
+#   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (5 minutes, local pseudo-time steps)
 #   scripts/validate.sh mms2d         the 2D manufactured solution on the unit square, 33 -> 65 -> 129
+#   scripts/validate.sh mms_squares   ... on the warped and the skewed square, 33 -> 65 (local pseudo-time steps)
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -480,10 +481,12 @@ orders_test() {
 
 # The steady manufactured solution on the warped unit cube, 17^3 -> 33^3 (tests/test_flow_3d.cpp [mms3d]).
 mms3d() { orders_test mms3d "[mms3d]"; }
-# ... and 21^3 -> 41^3 (about an hour; [mms3d_fine]).
+# ... and 21^3 -> 41^3 (5 minutes; [mms3d_fine]).
 mms3d_fine() { orders_test mms3d_fine "[mms3d_fine]"; }
 # The 2D one on the unit square, 33 -> 65 -> 129 at nu dt / h^2 = 12.8 (tests/test_flow_2d.cpp [mms2d]).
 mms2d() { orders_test mms2d "[mms2d]"; }
+# ... on the warped and the skewed square, 33 -> 65 (known defects 1 and 9; [mms_warped], [mms_skewed]).
+mms_squares() { orders_test mms_squares "[mms_warped],[mms_skewed]"; }
 
 # The buoyancy of a sphere under overlapping patches (cases/sphere_buoyancy, issue 6): the pressure
 # force at the end against (4/3) pi R^3, R = 0.5, within 0.5 %.
@@ -512,5 +515,6 @@ case "$name" in
   mms3d) mms3d ;;
   mms3d_fine) mms3d_fine ;;
   mms2d) mms2d ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms2d" >&2; exit 2 ;;
+  mms_squares) mms_squares ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms2d | mms_squares" >&2; exit 2 ;;
 esac

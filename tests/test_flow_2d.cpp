@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <unistd.h>
 #include <limits>
 #include <sstream>
@@ -167,10 +168,21 @@ namespace {
 // free), p = sin(pi x) sin(pi y) / 2, with the body force S = (v.grad)v + grad p - nu lap v.
 struct Errors {
   double u_max, u_l2, p_max, p_l2;
+  int steps = 0;  // pseudo-time steps to |dv/dt| < 1e-10
+  std::string where = {};  // the largest pressure error's node
 };
 
-Errors manufactured_errors(const StructuredBlock& block, double nu, double dt = 0.05, Convection convection = Convection::Upwind2,
-                           bool time_consistent_smoothing = true) {
+// How the steady solution is reached: the pseudo-time step (the largest, with local steps) and
+// the options that change the discrete steady state or the march.
+struct Marching {
+  double dt = 0.05;
+  Convection convection = Convection::Upwind2;
+  bool time_consistent_smoothing = true;
+  double local_number = 0;  // FlowOptions::local_viscous_number
+  bool near_wall_closed = false;
+};
+
+Errors manufactured_errors(const StructuredBlock& block, double nu, Marching how = {}) {
   const double pi = M_PI;
   auto exact_v = [pi](const Eigen::Vector2d& x) {
     return Eigen::Vector2d(std::sin(pi * x.x()) * std::cos(pi * x.y()), -std::cos(pi * x.x()) * std::sin(pi * x.y()));
@@ -181,27 +193,31 @@ Errors manufactured_errors(const StructuredBlock& block, double nu, double dt = 
   for (auto& s : sides) s = BoundaryCondition2d::inlet(exact_v);
   FlowOptions o;
   o.reynolds = 1 / nu;
-  o.time_step = dt;
+  o.time_step = how.dt;
   o.pressure_tolerance = o.momentum_tolerance = 1e-11;
-  o.convection = convection;
-  o.time_consistent_smoothing = time_consistent_smoothing;
+  o.convection = how.convection;
+  o.time_consistent_smoothing = how.time_consistent_smoothing;
+  o.local_viscous_number = how.local_number;
+  o.near_wall_closed = how.near_wall_closed;
   IncompressibleFlow2d flow(mesh, sides, o);
   flow.set_source([pi, nu](const Eigen::Vector2d& x, double) {
     const double sx = std::sin(pi * x.x()), cx = std::cos(pi * x.x()), sy = std::sin(pi * x.y()), cy = std::cos(pi * x.y());
     return Eigen::Vector2d(pi * sx * cx + 0.5 * pi * cx * sy + 2 * pi * pi * nu * sx * cy,
                            pi * sy * cy + 0.5 * pi * sx * cy - 2 * pi * pi * nu * cx * sy);
   });
-  for (int s = 0; s < 5000; ++s)
+  int steps = 0;
+  for (; steps < 5000; ++steps)
     if (flow.step().velocity_change < 1e-10) break;
   double offset = 0, volume = 0;
   for (std::size_t k = 0; k < mesh.nodes(); ++k) offset += (flow.p()[k] - exact_p(mesh.point(k))) * mesh.volume(k), volume += mesh.volume(k);
   offset /= volume;
-  Errors e{0, 0, 0, 0};
+  Errors e{0, 0, 0, 0, steps};
   for (std::size_t k = 0; k < mesh.nodes(); ++k) {
     const Eigen::Vector2d dv = Eigen::Vector2d(flow.u()[k], flow.v()[k]) - exact_v(mesh.point(k));
     const double dp = flow.p()[k] - offset - exact_p(mesh.point(k));
     e.u_max = std::max(e.u_max, dv.cwiseAbs().maxCoeff());
     e.u_l2 += dv.squaredNorm() * mesh.volume(k);
+    if (std::abs(dp) > e.p_max) e.where = mesh.describe(k);
     e.p_max = std::max(e.p_max, std::abs(dp));
     e.p_l2 += dp * dp * mesh.volume(k);
   }
@@ -227,6 +243,25 @@ TEST_CASE("a manufactured solution converges at second order in pressure, 1.8 in
   CHECK(order_p_max >= 1.8);
 }
 
+TEST_CASE("a manufactured solution on a skewed and stretched grid with curved sides converges at second order", "[flow2d][mms]") {
+  // The issue's targets on the tests' skewed grid (sheared by 0.3, stretched 4:1 in y, its sides
+  // curved), 17 -> 33: with the near-wall correction (the square is closed) and local pseudo-time
+  // steps (nu dt_k / h_k^2 <= 4, dt <= 1). Measured 2026-12-21: velocity max 1.96, L2 1.97;
+  // pressure max 2.24, L2 2.09; steady after 34 / 159 steps.
+  const Marching how{.dt = 1, .local_number = 4, .near_wall_closed = true};
+  const Errors coarse = manufactured_errors(skewed_block(17, 17), 0.1, how), fine = manufactured_errors(skewed_block(33, 33), 0.1, how);
+  const double order_u_max = std::log2(coarse.u_max / fine.u_max), order_u_l2 = std::log2(coarse.u_l2 / fine.u_l2);
+  const double order_p_max = std::log2(coarse.p_max / fine.p_max), order_p_l2 = std::log2(coarse.p_l2 / fine.p_l2);
+  INFO("observed orders 17 -> 33: velocity max " << order_u_max << ", L2 " << order_u_l2 << "; pressure max " << order_p_max << ", L2 "
+                                                 << order_p_l2 << "; steps " << coarse.steps << ", " << fine.steps);
+  CHECK(order_u_max >= 1.9);
+  CHECK(order_u_l2 >= 1.9);
+  CHECK(order_p_max >= 1.8);
+  CHECK(order_p_l2 >= 1.8);
+  CHECK(fine.u_max < 0.004);
+  CHECK(fine.p_max < 0.015);
+}
+
 TEST_CASE("with the time-consistent pressure smoothing a steady state hardly depends on the pseudo-time step", "[flow2d][mms]") {
   // The manufactured solution on the skewed 17 x 17 grid marched to |dv/dt| < 1e-10 at dt 0.02
   // and 0.1. The smoothing's coefficient D = V / a_P shrinks with dt; carried through the time
@@ -234,9 +269,9 @@ TEST_CASE("with the time-consistent pressure smoothing a steady state hardly dep
   // nodes of a face have the same D (the face takes their mean). Measured: the largest pressure
   // error changes by 1.2e-4 between the two steps, 3.8e-3 without.
   const StructuredBlock block = skewed_block(17, 17);
-  const Errors small = manufactured_errors(block, 0.1, 0.02), large = manufactured_errors(block, 0.1, 0.1);
-  const Errors small_off = manufactured_errors(block, 0.1, 0.02, Convection::Upwind2, false),
-               large_off = manufactured_errors(block, 0.1, 0.1, Convection::Upwind2, false);
+  const Errors small = manufactured_errors(block, 0.1, {.dt = 0.02}), large = manufactured_errors(block, 0.1, {.dt = 0.1});
+  const Errors small_off = manufactured_errors(block, 0.1, {.dt = 0.02, .time_consistent_smoothing = false}),
+               large_off = manufactured_errors(block, 0.1, {.dt = 0.1, .time_consistent_smoothing = false});
   const double change = std::max(std::abs(small.u_max - large.u_max), std::abs(small.p_max - large.p_max)),
                change_off = std::max(std::abs(small_off.u_max - large_off.u_max), std::abs(small_off.p_max - large_off.p_max));
   SUCCEED("largest pressure error at dt 0.02 and 0.1: " << small.p_max << ", " << large.p_max << " (without: " << small_off.p_max << ", "
@@ -248,7 +283,7 @@ TEST_CASE("with the time-consistent pressure smoothing a steady state hardly dep
 TEST_CASE("third-order upwind-biased convection: smaller errors than second-order upwind where convection dominates", "[flow2d][mms]") {
   // nu = 0.005 (cell Peclet numbers 3-6): the convective truncation error dominates.
   const double nu = 0.005;
-  const auto run = [nu](int n, Convection c) { return manufactured_errors(square(n), nu, 0.05, c); };
+  const auto run = [nu](int n, Convection c) { return manufactured_errors(square(n), nu, {.convection = c}); };
   const Errors u2c = run(17, Convection::Upwind2), u2f = run(33, Convection::Upwind2);
   const Errors u3c = run(17, Convection::Upwind3), u3f = run(33, Convection::Upwind3);
   const double o2 = std::log2(u2c.u_max / u2f.u_max), o3 = std::log2(u3c.u_max / u3f.u_max), o3_l2 = std::log2(u3c.u_l2 / u3f.u_l2);
@@ -265,7 +300,7 @@ TEST_CASE("the manufactured solution on finer squares, 33 -> 65 -> 129", "[.][mm
   // scripts/validate.sh mms2d: is defect 2 (velocity order 1.81 from 33 to 65) pre-asymptotic?
   // The time step (a pseudo-time here) keeps nu dt / h^2 = 12.8 on every grid: at the CI test's
   // dt = 0.05 the 129^2 grid has 82 and the near-wall mode of known defect 1 grows.
-  auto run = [](int n) { return manufactured_errors(square(n), 0.1, 12.8 / (0.1 * (n - 1) * (n - 1))); };
+  auto run = [](int n) { return manufactured_errors(square(n), 0.1, {.dt = 12.8 / (0.1 * (n - 1) * (n - 1))}); };
   const Errors e33 = run(33), e65 = run(65), e129 = run(129);
   for (const auto& [name, c, f] : {std::tuple{"33 -> 65", e33, e65}, std::tuple{"65 -> 129", e65, e129}})
     WARN("observed orders " << name << ": velocity max " << std::log2(c.u_max / f.u_max) << ", L2 " << std::log2(c.u_l2 / f.u_l2) << "; pressure max "
@@ -286,16 +321,35 @@ StructuredBlock warped_square(int n) {  // the known defect's grid (docs/flow-so
     }
   return b;
 }
+
+// The issue's targets on 33 -> 65 (hidden, minutes): `local` pseudo-time steps, the near-wall
+// correction (the squares are closed).
+void check_issue_targets_2d(const std::function<StructuredBlock(int)>& grid, double local) {
+  const Marching how{.dt = 1, .local_number = local, .near_wall_closed = true};
+  const Errors coarse = manufactured_errors(grid(33), 0.1, how), fine = manufactured_errors(grid(65), 0.1, how);
+  const double u_max = std::log2(coarse.u_max / fine.u_max), u_l2 = std::log2(coarse.u_l2 / fine.u_l2);
+  const double p_max = std::log2(coarse.p_max / fine.p_max), p_l2 = std::log2(coarse.p_l2 / fine.p_l2);
+  WARN("observed orders 33 -> 65: velocity max " << u_max << ", L2 " << u_l2 << "; pressure max " << p_max << ", L2 " << p_l2
+                                               << " (errors: velocity max " << coarse.u_max << " -> " << fine.u_max << ", pressure max "
+                                               << coarse.p_max << " -> " << fine.p_max << " at " << fine.where << "; steady after "
+                                               << coarse.steps << " / " << fine.steps << " steps)");
+  CHECK(u_max >= 1.9);
+  CHECK(u_l2 >= 1.9);
+  CHECK(p_max >= 1.8);
+  CHECK(p_l2 >= 1.8);
+}
 }  // namespace
 
-// Long (hidden; run with "[mms_warped]"): the manufactured solution on the warped square.
-TEST_CASE("manufactured solution on the warped square, 33 -> 65", "[.][mms_warped]") {
-  const double dt = std::getenv("TT_DT") ? std::atof(std::getenv("TT_DT")) : 0.05;
-  const Errors coarse = manufactured_errors(warped_square(33), 0.1, dt), fine = manufactured_errors(warped_square(65), 0.1, dt);
-  WARN("dt " << dt << ": errors u " << coarse.u_max << " -> " << fine.u_max << " (order " << std::log2(coarse.u_max / fine.u_max) << ", L2 "
-             << std::log2(coarse.u_l2 / fine.u_l2) << "), p " << coarse.p_max << " -> " << fine.p_max << " (order "
-             << std::log2(coarse.p_max / fine.p_max) << ", L2 " << std::log2(coarse.p_l2 / fine.p_l2) << ")");
-  CHECK(fine.u_max < coarse.u_max);
+// Known defect 1's grid: with one step everywhere (dt 0.05) 65 x 65 did not settle. Measured
+// 2026-12-21 (N = 4; 65 x 65 steady after 1259 steps): velocity max 2.16, L2 2.08; pressure max
+// 2.04, L2 2.05. Without the near-wall correction the pressure max order is 1.40.
+TEST_CASE("manufactured solution on the warped square, 33 -> 65", "[.][mms_warped]") { check_issue_targets_2d(warped_square, 4); }
+
+// The CI test's grid refined once more. Measured 2026-12-21 (N = 2; at 4 65 x 65 does not settle):
+// velocity max 2.00, L2 2.00; pressure L2 1.94, but max 0.94 (0.0140 -> 0.0073, on 65 x 65 at
+// (1, 2), next to the 41-degree corner (0, 0); the same at N = 1): the pressure max check fails.
+TEST_CASE("manufactured solution on the skewed square, 33 -> 65", "[.][mms_skewed]") {
+  check_issue_targets_2d([](int n) { return skewed_block(n, n); }, 2);
 }
 
 TEST_CASE("a diverging run stops with the step, the variable and the grid point", "[flow2d][errors]") {

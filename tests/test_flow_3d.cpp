@@ -73,17 +73,25 @@ struct Manufactured {
 struct Errors {
   double v_max, v_l2, p_max, p_l2;
   std::string where;
+  int steps = 0;  // pseudo-time steps to |dv/dt| < 1e-9
 };
 
-// The pseudo-time step keeps nu dt / h_min^2 <= 8 (h_min ~ 0.4 / (n - 1) where the grid is
-// finest): at 16 the 41^3 grid does not settle (|dv/dt| 0.02-0.18, known defect 5), at 64 the
-// 33^3 grid (|dv/dt| ~ 0.02 after 400 steps, known defect 1).
-Errors manufactured_errors(int n, double nu, bool near_wall_closed, bool nonorthogonal_in_correctors = true) {
+// How a steady run marches in pseudo-time. Global: one step everywhere, nu dt / h_min^2 <= 8 (h_min
+// ~ 0.4 / (n - 1) where the grid is finest): at 16 the 41^3 grid does not settle (|dv/dt| 0.02-0.18,
+// known defect 5), at 64 the 33^3 grid (|dv/dt| ~ 0.02 after 400 steps, known defect 1). Local:
+// each node's own step, nu dt_k / h_k^2 <= 4 and dt_k <= 1 (FlowOptions::local_viscous_number;
+// the fewest steps on 17^3 of 2, 3, 4, 6, 8: 43, 42, 30, 49, 74; 16 did not settle).
+enum class PseudoTime { Global, Local };
+
+Errors manufactured_errors(int n, bool near_wall_closed, PseudoTime stepping = PseudoTime::Global, bool nonorthogonal_in_correctors = true) {
+  const double nu = 0.1;
   const DualMesh3d mesh(block_of(n, warped));
   const Manufactured m{nu};
   std::vector<BoundaryCondition3d> sides(6, BoundaryCondition3d::inlet(std::function<Vector3d(const Vector3d&)>(Manufactured::velocity)));
   const double h_min = 0.4 / (n - 1);
-  FlowOptions o = tight(1 / nu, std::min(0.1, 8 * h_min * h_min / nu));
+  const bool local = stepping == PseudoTime::Local;
+  FlowOptions o = tight(1 / nu, local ? 1.0 : std::min(0.1, 8 * h_min * h_min / nu));
+  o.local_viscous_number = local ? 4 : 0;
   o.near_wall_closed = near_wall_closed;
   // One predictor sweep: the second (the default, for time accuracy on skewed grids) leaves the
   // steady solution as it is (17^3 to the last digit) and costs a momentum solve. With two, the
@@ -100,7 +108,7 @@ Errors manufactured_errors(int n, double nu, bool near_wall_closed, bool nonorth
   double offset = 0, volume = 0;
   for (std::size_t k = 0; k < mesh.nodes(); ++k) offset += (flow.p()[k] - Manufactured::pressure(mesh.point(k))) * mesh.volume(k), volume += mesh.volume(k);
   offset /= volume;
-  Errors e{0, 0, 0, 0, {}};
+  Errors e{0, 0, 0, 0, {}, steps};
   for (std::size_t k = 0; k < mesh.nodes(); ++k) {
     const Vector3d dv = flow.velocity_at(k) - Manufactured::velocity(mesh.point(k));
     const double dp = flow.p()[k] - offset - Manufactured::pressure(mesh.point(k));
@@ -121,8 +129,8 @@ struct Orders {
   Errors fine;
 };
 
-Orders manufactured_orders(int coarse_n, int fine_n, bool near_wall_closed = true) {
-  const Errors c = manufactured_errors(coarse_n, 0.1, near_wall_closed), f = manufactured_errors(fine_n, 0.1, near_wall_closed);
+Orders manufactured_orders(int coarse_n, int fine_n, PseudoTime stepping = PseudoTime::Global) {
+  const Errors c = manufactured_errors(coarse_n, true, stepping), f = manufactured_errors(fine_n, true, stepping);
   const double r = std::log(double(fine_n - 1) / (coarse_n - 1));
   const Orders o{std::log(c.v_max / f.v_max) / r, std::log(c.v_l2 / f.v_l2) / r, std::log(c.p_max / f.p_max) / r, std::log(c.p_l2 / f.p_l2) / r, f};
   UNSCOPED_INFO("errors " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << c.v_max << " -> " << f.v_max << ", L2 " << c.v_l2 << " -> "
@@ -132,8 +140,8 @@ Orders manufactured_orders(int coarse_n, int fine_n, bool near_wall_closed = tru
 }
 
 // The issue's targets on one pair: velocity orders >= 1.9, pressure >= 1.8 (L2 and max).
-void check_issue_targets(int coarse_n, int fine_n) {
-  const Orders o = manufactured_orders(coarse_n, fine_n);
+void check_issue_targets(int coarse_n, int fine_n, PseudoTime stepping) {
+  const Orders o = manufactured_orders(coarse_n, fine_n, stepping);
   WARN("observed orders " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max
                           << ", L2 " << o.p_l2);
   CHECK(o.v_l2 >= 1.9);
@@ -181,10 +189,27 @@ TEST_CASE("a 3D manufactured solution on a warped cube converges at second order
   CHECK(o.fine.p_max < 0.1);
 }
 
+TEST_CASE("local pseudo-time steps reach the 3D manufactured solution in fewer steps", "[flow3d][mms]") {
+  // FlowOptions::local_viscous_number = 4 with dt <= 1 against one step everywhere (nu dt / h_min^2
+  // = 8). Measured 2026-12-21: 17^3 steady after 30 steps instead of 76; orders 9^3 -> 17^3 velocity
+  // max 1.98, pressure max 1.89; on 17^3 the velocity errors within 0.2 %, the pressure max
+  // 0.0916 against 0.0930 (the Rhie-Chow smoothing's D = V / a_P depends on the step). 33^3: 199
+  // steps instead of 390, 41^3: 143 instead of about 650.
+  const Orders global = manufactured_orders(9, 17), local = manufactured_orders(9, 17, PseudoTime::Local);
+  CHECK(local.fine.steps < 0.6 * global.fine.steps);
+  CHECK(local.v_l2 >= 1.9);
+  CHECK(local.v_max >= 1.9);
+  CHECK(local.p_l2 >= 1.8);
+  CHECK(local.p_max >= 1.8);
+  CHECK(local.fine.v_max == Approx(global.fine.v_max).epsilon(0.01));
+  CHECK(local.fine.v_l2 == Approx(global.fine.v_l2).epsilon(0.01));
+  CHECK(local.fine.p_max == Approx(global.fine.p_max).epsilon(0.03));
+}
+
 TEST_CASE("re-evaluating the non-orthogonal diffusion before the correctors leaves a steady state as it is", "[flow3d][mms]") {
   // FlowOptions::nonorthogonal_in_correctors changes the step map, not its fixed point: the same
   // steady solution on the warped 9^3 cube (to the steady tolerance, |dv/dt| < 1e-9).
-  const Errors with = manufactured_errors(9, 0.1, true, true), without = manufactured_errors(9, 0.1, true, false);
+  const Errors with = manufactured_errors(9, true, PseudoTime::Global, true), without = manufactured_errors(9, true, PseudoTime::Global, false);
   CHECK(with.v_max == Approx(without.v_max).epsilon(1e-6));
   CHECK(with.p_max == Approx(without.p_max).epsilon(1e-6));
   CHECK(with.v_l2 == Approx(without.v_l2).epsilon(1e-6));
@@ -192,24 +217,27 @@ TEST_CASE("re-evaluating the non-orthogonal diffusion before the correctors leav
 }
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {
-  // The issue's targets, with the near-wall correction (near_wall_closed). Measured 2026-12-21
-  // (nu dt / h_min^2 <= 8; 33^3 settled in 390 steps): velocity L2 2.01, max 1.896; pressure L2
-  // 2.36, max 1.79 (errors 0.0930 -> 0.0269), so both max checks fail by a little. At <= 16:
-  // 2.01, 1.897, 2.34, 1.78. The largest pressure error of 33^3 and 41^3 is on the edge i = n-1,
-  // j = 0, two nodes from the corner; there e / h^2 is 20.4, 24.8, 27.5, 29.4 on 17, 25, 33 and
-  // 41^3, which 35.4 - 240 h fits to 2.5 %: second order with a large h^3 term, so the pair orders
-  // there (1.51, 1.64, 1.70) still rise (docs/flow-solver.md, "3D"). Before the boundary faces'
-  // full first moments (2026-12-18): velocity max 2.06, pressure L2 2.20, max 1.17 (0.173 ->
-  // 0.077 on an edge: known defect 4).
-  check_issue_targets(17, 33);
+  // The issue's targets, with the near-wall correction (near_wall_closed) and local pseudo-time
+  // steps (3 min; 33^3 steady after 199 steps). Measured 2026-12-21: velocity L2 2.01, max 1.897;
+  // pressure L2 2.34, max 1.78 (errors 0.0916 -> 0.0267), so both max checks fail by a little.
+  // With one step everywhere (nu dt / h_min^2 <= 8, 390 steps on 33^3): 2.01, 1.896, 2.36, 1.79.
+  // The largest pressure error of 33^3 and 41^3 is on the edge i = n-1, j = 0, two nodes from the
+  // corner; there e / h^2 is 20.4, 24.8, 27.5, 29.4 on 17, 25, 33 and 41^3, which 35.4 - 240 h
+  // fits to 2.5 %: second order with a large h^3 term, so the pair orders there (1.51, 1.64,
+  // 1.70) still rise (docs/flow-solver.md, "3D"). Before the boundary faces' full first moments
+  // (2026-12-18): velocity max 2.06, pressure L2 2.20, max 1.17 (0.173 -> 0.077 on an edge: known
+  // defect 4).
+  check_issue_targets(17, 33, PseudoTime::Local);
 }
 
 TEST_CASE("a 3D manufactured solution, 21^3 -> 41^3", "[.][mms3d_fine]") {
-  // About an hour on one core (41^3 settles in about 650 steps at nu dt / h_min^2 = 8; at 16 it
-  // does not: known defect 5). Measured 2026-12-21: velocity max 0.00411 -> 0.00109 (order
-  // 1.91), L2 0.00174 -> 0.000437 (1.99); pressure max 0.0619 -> 0.0184 (1.75, on the edge of the
-  // test above), L2 0.00538 -> 0.00112 (2.27): the pressure max check fails.
-  check_issue_targets(21, 41);
+  // Five minutes with local pseudo-time steps (41^3 steady after 143 steps; with one step
+  // everywhere at nu dt / h_min^2 = 8 about 650 steps and an hour, at 16 it does not settle: known
+  // defect 5). Measured 2026-12-21, grid by grid: velocity max 0.00412 -> 0.00110 (order 1.91),
+  // L2 0.00174 -> 0.000437 (1.99); pressure max 0.0610 -> 0.0183 (1.74, on the edge of the test
+  // above), L2 0.00526 -> 0.00110 (2.25): the pressure max check fails. One step everywhere: 1.91,
+  // 1.99, 1.75, 2.27.
+  check_issue_targets(21, 41, PseudoTime::Local);
 }
 
 TEST_CASE("a 3D run restored from a checkpoint continues exactly as the uninterrupted run", "[flow3d][restart]") {

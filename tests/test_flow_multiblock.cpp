@@ -193,8 +193,8 @@ namespace {
 struct CouetteErrors {
   double velocity, torque;  // max velocity error; relative error of the inner wall's viscous torque
 };
-// `stretch` > 0 clusters the radial points at the inner wall: r = 1/2 + (1/2) tanh(stretch s) / tanh(stretch).
-CouetteErrors couette_errors(int ni, int nj, double stretch = 0) {
+// `stretch` > 0 clusters the radial points at the outer wall: r = 1/2 + (1/2) tanh(stretch s) / tanh(stretch).
+CouetteErrors couette_errors(int ni, int nj, double stretch = 0, double local_number = 0) {
   const StructuredBlock ring = block_of("ring", ni, nj, [&](int i, int j) {
     const double s = i / (ni - 1.0), f = stretch > 0 ? std::tanh(stretch * s) / std::tanh(stretch) : s;
     const double r = 0.5 + 0.5 * f, th = j == nj - 1 ? 0.0 : 2 * M_PI * j / (nj - 1);
@@ -208,7 +208,9 @@ CouetteErrors couette_errors(int ni, int nj, double stretch = 0) {
   };
   std::vector<BoundaryCondition2d> bc(4, BoundaryCondition2d::wall());
   bc[int(Side::IMin)] = BoundaryCondition2d::inlet(exact);  // the turning inner wall: tangential, no flux
-  IncompressibleFlow2d flow(mesh, bc, quiet(5, 0.05));
+  FlowOptions o = quiet(5, 0.05);
+  o.local_viscous_number = local_number;
+  IncompressibleFlow2d flow(mesh, bc, o);
   CHECK(steady(flow, 1e-8, 4000) < 4000);
   double err = 0;
   for (std::size_t n = 0; n < mesh.nodes(); ++n)
@@ -237,6 +239,18 @@ TEST_CASE("Taylor-Couette flow through an O-grid seam converges at second order"
 TEST_CASE("Taylor-Couette on a radially stretched O-grid: velocity and wall torque", "[.][couette_stretched]") {
   const CouetteErrors a = couette_errors(9, 33, 2.5), b = couette_errors(17, 65, 2.5), c = couette_errors(33, 129, 2.5);
   WARN("velocity " << a.velocity << " " << b.velocity << " " << c.velocity << "; torque " << a.torque << " " << b.torque << " " << c.torque);
+  CHECK(std::log2(b.torque / c.torque) > 1.8);
+}
+
+// The same with local pseudo-time steps (FlowOptions::local_viscous_number = 4): the fine wall
+// cells take small steps, the coarse ones 0.05. Measured 2026-12-21: steady after 46, 59, 198
+// steps; velocity error 0.0041, 0.0012, 0.00027 (the 6-corrector result); torque error 0.077,
+// 0.025, 0.0068 (order 1.85).
+TEST_CASE("local pseudo-time steps settle Taylor-Couette on the stretched O-grid (known defect 1)", "[flow2d][multiblock][seam]") {
+  const CouetteErrors b = couette_errors(17, 65, 2.5, 4), c = couette_errors(33, 129, 2.5, 4);
+  INFO("velocity " << b.velocity << " " << c.velocity << "; torque " << b.torque << " " << c.torque);
+  CHECK(c.velocity < 3e-4);
+  CHECK(std::log2(b.velocity / c.velocity) > 1.9);
   CHECK(std::log2(b.torque / c.torque) > 1.8);
 }
 

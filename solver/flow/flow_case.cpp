@@ -169,6 +169,12 @@ config::SectionSpec solver_spec() {
                 .with_default(std::string("upwind2")),
             real("momentum_tolerance", "relative residual of the momentum solves").above(0).at_most(0.1).with_default(1e-8),
             real("pressure_tolerance", "relative residual of the pressure solves").above(0).at_most(0.1).with_default(1e-8),
+            real("local_time_step",
+                 "steady runs: each node's pseudo-time step cut so that nu dt / h^2 is at most this there (h^2 from the node's viscous "
+                 "coefficient), large steps on coarse cells and stable ones on fine or skewed cells; needs steady_tolerance (0: one step "
+                 "everywhere)")
+                .at_least(0)
+                .with_default(0.0),
             real("steady_tolerance", "stop when max |dv/dt| falls below this (0: run to time.end)").at_least(0).with_default(0.0),
             integer("progress_every", "print a progress line every this many steps").at_least(1).with_default(50LL),
             integer("vtk_every", "write the fields as VTK every this many steps (0: at the end only)").at_least(0).with_default(0LL)};
@@ -291,6 +297,10 @@ FlowOptions flow_options(const config::Section& c) {
   o.near_wall_closed = s.get_bool("near_wall_closed");
   const std::string scheme = s.get_text("convection");
   o.convection = scheme == "upwind1" ? Convection::Upwind1 : scheme == "upwind3" ? Convection::Upwind3 : Convection::Upwind2;
+  o.local_viscous_number = s.get_real("local_time_step");
+  if (o.local_viscous_number > 0 && !(s.get_real("steady_tolerance") > 0))
+    s.fail("local_time_step", "local pseudo-time steps are for steady runs: set solver.steady_tolerance (e.g. 1e-6) as well, or remove "
+                              "local_time_step for a time-accurate run");
   o.momentum_tolerance = s.get_real("momentum_tolerance");
   o.pressure_tolerance = s.get_real("pressure_tolerance");
   return o;

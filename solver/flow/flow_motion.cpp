@@ -57,6 +57,9 @@ void IncompressibleFlow<D>::move_grids(std::vector<GridVelocity> per_block, std:
                        ", but its grid moves; a moving grid's sides are walls, overset sides or joined to its own blocks "
                        "(put the inlet, outlet or far field on a grid that stays)");
   }
+  if (any && opt_.local_viscous_number > 0)
+    throw InputError("moving grids: solver.local_time_step gives each node its own pseudo-time step, which only a steady run on fixed "
+                     "grids may have; remove it (or set it to 0) for a run whose grids move");
   block_motion_ = any ? std::move(per_block) : std::vector<GridVelocity>{};
   grid_flux_.clear(), grid_flux_b_.clear();
   if (any) {

@@ -57,11 +57,25 @@ IncompressibleFlow<D>::IncompressibleFlow(const Mesh& mesh, std::vector<Boundary
   }
   for (std::size_t k = 0; k < n; ++k) gradient_stencils_.push_back(mesh_.gradient_stencil(k));
   for (std::size_t k = 0; k < n; ++k) total_volume_ += mesh_.volume(k);
+  set_time_steps();
   overset_ = OversetNodes::all_field(n);
   setup_equations();
   apply_velocity_conditions(0, n, 0.0);
   update_boundary_fluxes(0, n, 0.0);
   vel_old_ = vel_prev_ = vel_;
+}
+
+// dt_k = min(dt, N h_k^2 / nu), h_k^2 = 2 D V_k / sum_f alpha_f (FlowOptions::local_viscous_number).
+template <int D>
+void IncompressibleFlow<D>::set_time_steps() {
+  if (opt_.local_viscous_number < 0) throw InputError("flow: solver.local_time_step must be positive (or 0: one time step everywhere)");
+  dt_.assign(mesh_.nodes(), opt_.time_step);
+  if (opt_.local_viscous_number == 0) return;
+  std::vector<double> alpha_sum(mesh_.nodes(), 0.0);
+  for (std::size_t f = 0; f < alpha_.size(); ++f) alpha_sum[mesh_.faces()[f].a] += alpha_[f], alpha_sum[mesh_.faces()[f].b] += alpha_[f];
+  const double nu = 1.0 / opt_.reynolds;
+  for (std::size_t k = 0; k < mesh_.nodes(); ++k)
+    if (alpha_sum[k] > 0) dt_[k] = std::min(opt_.time_step, opt_.local_viscous_number * 2 * D * mesh_.volume(k) / (alpha_sum[k] * nu));
 }
 
 // What depends on the node roles: the MPI halo (a row reads its face neighbours and their
@@ -119,7 +133,7 @@ double IncompressibleFlow<D>::face_d(std::size_t a, std::size_t b) const { retur
 template <int D>
 typename IncompressibleFlow<D>::Momentum IncompressibleFlow<D>::assemble_momentum(double c0, double c1, double c2, bool extrapolate) {
   const std::size_t n = mesh_.nodes(), first = part_->first(), last = part_->last();
-  const double nu = 1.0 / opt_.reynolds, dt = opt_.time_step;
+  const double nu = 1.0 / opt_.reynolds;
   // The deferred corrections (below) are explicit. The convective one is taken from the
   // extrapolation 2 v^n - v^(n-1) on the first outer iteration of a BDF2 step (from v^n alone
   // it is first order in time); the non-orthogonal diffusion from v^n here (extrapolated, it is
@@ -145,10 +159,10 @@ typename IncompressibleFlow<D>::Momentum IncompressibleFlow<D>::assemble_momentu
   std::fill(value.begin(), value.end(), 0.0);
   for (std::size_t k = first; k < last; ++k) {
     const double v = mesh_.volume(k);
-    m.diagonal[k] = v * c0 / dt;
-    for (std::size_t c = 0; c < D; ++c) m.rhs[c][k] = v * (c1 * vel_old_[c][k] + c2 * vel_prev_[c][k]) / dt;
+    m.diagonal[k] = v * c0 / dt_[k];
+    for (std::size_t c = 0; c < D; ++c) m.rhs[c][k] = v * (c1 * vel_old_[c][k] + c2 * vel_prev_[c][k]) / dt_[k];
     if (source_) {
-      const Vector s = source_(mesh_.point(k), time_ + dt);
+      const Vector s = source_(mesh_.point(k), time_ + opt_.time_step);
       for (std::size_t c = 0; c < D; ++c) m.rhs[c][k] += v * s[static_cast<int>(c)];
     }
   }
@@ -417,7 +431,8 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   update_near_wall_correction(h);
   if (opt_.time_consistent_smoothing)
     for (std::size_t f : local_faces_)
-      predicted[f] += face_d(faces[f].a, faces[f].b) * (m.c1 * smoothing_old_[f] + m.c2 * smoothing_prev_[f]) / opt_.time_step;
+      predicted[f] += face_d(faces[f].a, faces[f].b) * (m.c1 * smoothing_old_[f] + m.c2 * smoothing_prev_[f]) * 0.5 *
+                      (1 / dt_[faces[f].a] + 1 / dt_[faces[f].b]);
   // c_t = D_f a_t + D_end b_t: D is fixed within a step, so the correctors after the first
   // reuse the values, the matrix and its AMG hierarchy.
   SparseMatrix& a = pressure_matrix_;
@@ -581,7 +596,7 @@ double IncompressibleFlow<D>::max_cfl() const {
   // Field nodes only: the faces between receptors or next to holes are in no continuity row,
   // their fluxes mean nothing (a fluid at rest on overset patches showed CFL 1.5 there).
   for (std::size_t k = part_->first(); k < part_->last(); ++k)
-    if (field(k)) cfl = std::max(cfl, opt_.time_step * out[k] / mesh_.volume(k));
+    if (field(k)) cfl = std::max(cfl, dt_[k] * out[k] / mesh_.volume(k));
   return part_->max(cfl);
 }
 
@@ -637,11 +652,11 @@ void IncompressibleFlow<D>::check_finite(int outer) const {
 }
 
 template <int D>
-double IncompressibleFlow<D>::largest_change(const Components& before, std::size_t offset, double dt) const {
+double IncompressibleFlow<D>::largest_change(const Components& before, std::size_t offset, bool per_time) const {
   double change = 0;
   for (std::size_t k = part_->first(); k < part_->last(); ++k)
     if (overset_.role[k] != NodeRole::Hole)  // a hole's values are the fill's (Eq. 56), not the solution's
-      change = std::max(change, magnitude<D>([&](std::size_t c) { return vel_[c][k] - before[c][k - offset]; }) / dt);
+      change = std::max(change, magnitude<D>([&](std::size_t c) { return vel_[c][k] - before[c][k - offset]; }) / (per_time ? dt_[k] : 1.0));
   return part_->max(change);
 }
 
@@ -710,7 +725,7 @@ StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& bef
       if (c + 1 < opt_.correctors) continue;
       double size = 0;
       for (std::size_t k = lo; k < hi; ++k) size = std::max(size, magnitude<D>([&](std::size_t q) { return vel_[q][k]; }));
-      if (largest_change(before, lo, 1.0) <= opt_.corrector_tolerance * part_->max(size)) break;
+      if (largest_change(before, lo, false) <= opt_.corrector_tolerance * part_->max(size)) break;
     }
     check_finite(outer);
   }
@@ -729,7 +744,7 @@ StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& bef
   ++steps_;
   time_ += opt_.time_step;
   report.time = time_;
-  report.velocity_change = largest_change(vel_n, 0, opt_.time_step);
+  report.velocity_change = largest_change(vel_n, 0, true);
   // Continuity residual of the nodes whose pressure is solved for (the near-wall corrections of
   // the final velocity with them; in a closed domain less its share of the rows' sum, which the
   // pressure equation spreads by volume).

@@ -138,6 +138,13 @@ struct FlowOptions {
   // one more pressure solve per step (spread_near_wall_pressure), about 1.5 times the cost of a
   // cavity's step. Off: a closed domain's wall pressure converges at first order.
   bool near_wall_closed = false;
+  // Local pseudo-time steps for steady runs (> 0): each node's step is cut to dt_k = min(dt,
+  // N h_k^2 / nu), so that nu dt_k / h_k^2 <= N, with h_k^2 = 2 D V_k / sum_f alpha_f (the node's
+  // viscous coefficient; h^2 on a uniform grid). The steady state is the same up to the
+  // Rhie-Chow smoothing's dependence on D = V / a_P; the time history is not physical. It keeps
+  // fine or skewed cells below the viscous numbers where the step map does not contract (known
+  // defects 1 and 5) while coarse cells take large steps. 0: one step everywhere. Fixed grids only.
+  double local_viscous_number = 0;
   Convection convection = Convection::Upwind2;
   double momentum_tolerance = 1e-8;
   double pressure_tolerance = 1e-8;
@@ -269,11 +276,13 @@ class IncompressibleFlow {
   void refresh_geometry();  // after the mesh moved: the copies of its geometry
   void fill_holes();        // Eq. (56) at the hole points, every variable (collective)
   void check_finite(int outer) const;
+  void set_time_steps();  // dt_ (FlowOptions::local_viscous_number)
   // (name, field) of everything save() writes, for a const or a mutable solver.
   template <class Self>
   static auto checkpoint_fields(Self& self);
-  // max over owned nodes (all ranks) but holes of |v - before| / dt; before holds nodes from `offset` on.
-  double largest_change(const Components& before, std::size_t offset, double dt) const;  // outer < 0: the state a step starts from (collective)
+  // max over owned nodes (all ranks) but holes of |v - before|, divided by the node's time step if
+  // `per_time`; before holds nodes from `offset` on.
+  double largest_change(const Components& before, std::size_t offset, bool per_time) const;  // outer < 0: the state a step starts from (collective)
   // The first node over all ranks (owned ones only) where `bad` holds, and its value there:
   // nodes() when none (collective).
   std::pair<std::size_t, double> first_bad(const std::vector<double>& values, std::size_t offset) const;
@@ -332,6 +341,7 @@ class IncompressibleFlow {
   std::vector<double> volume_response_;  // x of A x = -V (solve_volume_response): p_b of balance_closed_overset
   int solve_volume_response(bool from_zero);
   std::vector<double> d_;                             // V / a_P of the last momentum assembly
+  std::vector<double> dt_;                            // each node's (pseudo-)time step (FlowOptions::local_viscous_number)
   // The matrices' patterns never change: they are built once, and each step refills their values.
   void build_momentum_pattern();
   void build_pressure_pattern();

@@ -154,6 +154,21 @@ check "it says which sides are periodic, with the period" says "periodic: a pair
 check "it reports imin and imax as joined" says "channel.imin             joined (interface, seam or periodic)"
 check "it reaches a steady state" says "steady: max |dv/dt|"
 check "the body force gives Poiseuille's peak u = 1 at y = 0.5 (to 1e-3)" awk -F, 'NR == 10 { exit !($2 == 0.5 && $3 > 0.999 && $3 < 1.001) }' "$dir/periodic/samples/profile.csv"
+# Local pseudo-time steps (solver.local_time_step): the same steady profile in fewer steps; only
+# with a steady tolerance.
+sed 's/time: {step: 0.05, end: 100}/time: {step: 1, end: 1000}/; s/progress_every: 1000}/progress_every: 1000, local_time_step: 4}/' \
+  "$dir/periodic.yaml" >"$dir/periodic_local.yaml"
+run_towtank run "$dir/periodic_local.yaml" --output "$dir/periodic_local"
+check "with local pseudo-time steps it runs with exit 0" rc 0
+check "... reaches the steady state" says "steady: max |dv/dt|"
+check "... with Poiseuille's peak (to 1e-3)" awk -F, 'NR == 10 { exit !($2 == 0.5 && $3 > 0.999 && $3 < 1.001) }' "$dir/periodic_local/samples/profile.csv"
+check "... in fewer steps than with one step everywhere" \
+  test "$(wc -l <"$dir/periodic_local/residuals.csv")" -lt "$(wc -l <"$dir/periodic/residuals.csv")"
+sed 's/steady_tolerance: 1.0e-7, //' "$dir/periodic_local.yaml" >"$dir/local_unsteady.yaml"
+run_towtank run "$dir/local_unsteady.yaml" --output "$dir/local_unsteady"
+check "local pseudo-time steps without a steady tolerance are refused (exit 2)" rc 2
+check "... naming the line and what to set" says "local_unsteady.yaml:9:"
+check "... and what to set" says "set solver.steady_tolerance"
 sed 's/x_max: 2, ni: 9/x_max: 2, ni: 9/; s/partner: imax/partner: jmax/' "$dir/periodic.yaml" >"$dir/periodic_bad.yaml"
 run_towtank run "$dir/periodic_bad.yaml" --output "$dir/periodic_bad"
 check "periodic sides that do not match exit 2" rc 2

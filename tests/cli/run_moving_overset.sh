@@ -97,4 +97,6 @@ bad "a predicted degree of freedom" "has a predicted degree of freedom"
 sed 's/    generate: {kind: box, x_min: -5/    object: cylinder\n    generate: {kind: box, x_min: -5/' "$dir/assembly.yaml" >"$dir/moving_box.yaml"
 sed 's|assembly: assembly.yaml|assembly: moving_box.yaml|' "$dir/case.yaml" >"$dir/bad.yaml"
 bad "an outlet on a grid that moves" "side box.imin is an outlet, but its grid moves"
+sed 's/solver: {progress_every: 10, vtk_every: 10}/solver: {progress_every: 10, steady_tolerance: 1.0e-6, local_time_step: 4}/' "$dir/case.yaml" >"$dir/bad.yaml"
+bad "local pseudo-time steps on moving grids" "solver.local_time_step gives each node its own pseudo-time step"
 finish
