@@ -83,7 +83,8 @@ struct Errors {
 // the fewest steps on 17^3 of 2, 3, 4, 6, 8: 43, 42, 30, 49, 74; 16 did not settle).
 enum class PseudoTime { Global, Local };
 
-Errors manufactured_errors(int n, bool near_wall_closed, PseudoTime stepping = PseudoTime::Global, bool nonorthogonal_in_correctors = true) {
+// With the near-wall correction (FlowOptions::near_wall_closed): the cube is a closed domain.
+Errors manufactured_errors(int n, PseudoTime stepping = PseudoTime::Global, bool nonorthogonal_in_correctors = true) {
   const double nu = 0.1;
   const DualMesh3d mesh(block_of(n, warped));
   const Manufactured m{nu};
@@ -92,7 +93,7 @@ Errors manufactured_errors(int n, bool near_wall_closed, PseudoTime stepping = P
   const bool local = stepping == PseudoTime::Local;
   FlowOptions o = tight(1 / nu, local ? 1.0 : std::min(0.1, 8 * h_min * h_min / nu));
   o.local_viscous_number = local ? 4 : 0;
-  o.near_wall_closed = near_wall_closed;
+  o.near_wall_closed = true;
   // One predictor sweep: the second (the default, for time accuracy on skewed grids) leaves the
   // steady solution as it is (17^3 to the last digit) and costs a momentum solve. With two, the
   // 33^3 grid settles (in 176 steps) only since the non-orthogonal diffusion is re-evaluated before
@@ -130,7 +131,7 @@ struct Orders {
 };
 
 Orders manufactured_orders(int coarse_n, int fine_n, PseudoTime stepping = PseudoTime::Global) {
-  const Errors c = manufactured_errors(coarse_n, true, stepping), f = manufactured_errors(fine_n, true, stepping);
+  const Errors c = manufactured_errors(coarse_n, stepping), f = manufactured_errors(fine_n, stepping);
   const double r = std::log(double(fine_n - 1) / (coarse_n - 1));
   const Orders o{std::log(c.v_max / f.v_max) / r, std::log(c.v_l2 / f.v_l2) / r, std::log(c.p_max / f.p_max) / r, std::log(c.p_l2 / f.p_l2) / r, f};
   UNSCOPED_INFO("errors " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << c.v_max << " -> " << f.v_max << ", L2 " << c.v_l2 << " -> "
@@ -209,7 +210,7 @@ TEST_CASE("local pseudo-time steps reach the 3D manufactured solution in fewer s
 TEST_CASE("re-evaluating the non-orthogonal diffusion before the correctors leaves a steady state as it is", "[flow3d][mms]") {
   // FlowOptions::nonorthogonal_in_correctors changes the step map, not its fixed point: the same
   // steady solution on the warped 9^3 cube (to the steady tolerance, |dv/dt| < 1e-9).
-  const Errors with = manufactured_errors(9, true, PseudoTime::Global, true), without = manufactured_errors(9, true, PseudoTime::Global, false);
+  const Errors with = manufactured_errors(9, PseudoTime::Global, true), without = manufactured_errors(9, PseudoTime::Global, false);
   CHECK(with.v_max == Approx(without.v_max).epsilon(1e-6));
   CHECK(with.p_max == Approx(without.p_max).epsilon(1e-6));
   CHECK(with.v_l2 == Approx(without.v_l2).epsilon(1e-6));
