@@ -23,6 +23,7 @@
 #                                     cube-sphere grids, far field at 10 D, vs Johnson & Patel (1999)
 #   scripts/validate.sh mms3d         the 3D manufactured solution on the warped cube, 17^3 -> 33^3
 #   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (5 minutes, local pseudo-time steps)
+#   scripts/validate.sh mms3d_65      the same, 33^3 -> 65^3 on two MPI ranks (about 40 minutes)
 #   scripts/validate.sh mms2d         the 2D manufactured solution on the unit square, 33 -> 65 -> 129
 #   scripts/validate.sh mms_squares   ... on the warped and the skewed square, 33 -> 65 (local pseudo-time steps)
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
@@ -474,7 +475,8 @@ GP
 orders_test() {
   local name=$1 tag=$2 out=validation/$1
   mkdir -p "$out"
-  "$BUILD_DIR/tests/unit_tests" "$tag" >"$out/output.txt" 2>&1 || true
+  # shellcheck disable=SC2086  # LAUNCH is a command line
+  ${LAUNCH:-} "$BUILD_DIR/tests/unit_tests" "$tag" >"$out/output.txt" 2>&1 || true
   grep -A2 "observed orders" "$out/output.txt" | grep -v "^--" | tee "$out/summary.txt"
   if grep -q "All tests passed" "$out/output.txt"; then echo "$name: PASS"; else echo "$name: MISS (see $out/output.txt)"; fi | tee -a "$out/summary.txt"
 }
@@ -483,6 +485,8 @@ orders_test() {
 mms3d() { orders_test mms3d "[mms3d]"; }
 # ... and 21^3 -> 41^3 (5 minutes; [mms3d_fine]).
 mms3d_fine() { orders_test mms3d_fine "[mms3d_fine]"; }
+# ... and 33^3 -> 65^3 on two ranks ([mms3d_65]; every 25 steps of 65^3 its errors go to output.txt).
+mms3d_65() { LAUNCH="env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2" orders_test mms3d_65 "[mms3d_65]"; }
 # The 2D one on the unit square, 33 -> 65 -> 129 at nu dt / h^2 = 12.8 (tests/test_flow_2d.cpp [mms2d]).
 mms2d() { orders_test mms2d "[mms2d]"; }
 # ... on the warped and the skewed square, 33 -> 65 (known defects 1 and 9; [mms_warped], [mms_skewed]).
@@ -514,7 +518,8 @@ case "$name" in
   sphere) sphere ;;
   mms3d) mms3d ;;
   mms3d_fine) mms3d_fine ;;
+  mms3d_65) mms3d_65 ;;
   mms2d) mms2d ;;
   mms_squares) mms_squares ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms2d | mms_squares" >&2; exit 2 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms3d_65 | mms2d | mms_squares" >&2; exit 2 ;;
 esac

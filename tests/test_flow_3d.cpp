@@ -73,7 +73,7 @@ struct Manufactured {
 struct Errors {
   double v_max, v_l2, p_max, p_l2;
   std::string where;
-  int steps = 0;  // pseudo-time steps to |dv/dt| < 1e-9
+  int steps = 0;  // pseudo-time steps to max |dv/dt| < Marching::tolerance
 };
 
 // How a steady run marches in pseudo-time. Global: one step everywhere, nu dt / h_min^2 <= 8 (h_min
@@ -83,33 +83,24 @@ struct Errors {
 // the fewest steps on 17^3 of 2, 3, 4, 6, 8: 43, 42, 30, 49, 74; 16 did not settle).
 enum class PseudoTime { Global, Local };
 
-// With the near-wall correction (FlowOptions::near_wall_closed): the cube is a closed domain.
-Errors manufactured_errors(int n, PseudoTime stepping = PseudoTime::Global, bool nonorthogonal_in_correctors = true) {
-  const double nu = 0.1;
-  const DualMesh3d mesh(block_of(n, warped));
-  const Manufactured m{nu};
-  std::vector<BoundaryCondition3d> sides(6, BoundaryCondition3d::inlet(std::function<Vector3d(const Vector3d&)>(Manufactured::velocity)));
-  const double h_min = 0.4 / (n - 1);
-  const bool local = stepping == PseudoTime::Local;
-  FlowOptions o = tight(1 / nu, local ? 1.0 : std::min(0.1, 8 * h_min * h_min / nu));
-  o.local_viscous_number = local ? 4 : 0;
-  o.near_wall_closed = true;
-  // One predictor sweep: the second (the default, for time accuracy on skewed grids) leaves the
-  // steady solution as it is (17^3 to the last digit) and costs a momentum solve. With two, the
-  // 33^3 grid settles (in 176 steps) only since the non-orthogonal diffusion is re-evaluated before
-  // every corrector (FlowOptions::nonorthogonal_in_correctors): without that, |dv/dt| stayed at
-  // 0.05-0.1 after 575 steps (docs/flow-solver.md, known defect 5).
-  o.nonorthogonal_sweeps = 1;
-  o.nonorthogonal_in_correctors = nonorthogonal_in_correctors;
-  IncompressibleFlow3d flow(mesh, sides, o);
-  flow.set_source([m](const Vector3d& x, double) { return m.source(x); });
-  int steps = 0;
-  for (; steps < 2000; ++steps)
-    if (flow.step().velocity_change < 1e-9) break;
+// How the steady solution is reached: the march, its local number, when it is steady, on which
+// ranks; and whether the non-orthogonal diffusion is re-evaluated before every corrector.
+struct Marching {
+  PseudoTime stepping = PseudoTime::Global;
+  double local_number = 4;    // with PseudoTime::Local (65^3 needs 2: 4 grows a pressure mode)
+  double tolerance = 1e-9;    // steady once max |dv/dt| is below it
+  bool nonorthogonal_in_correctors = true;
+  MPI_Comm comm = MPI_COMM_SELF;  // all ranks compute the errors, from the gathered fields
+};
+
+// The errors of the flow's velocity and pressure (this less its volume mean) at every node
+// (collective: gathers the fields).
+Errors errors_of(const DualMesh3d& mesh, IncompressibleFlow3d& flow) {
+  flow.gather_fields();
   double offset = 0, volume = 0;
   for (std::size_t k = 0; k < mesh.nodes(); ++k) offset += (flow.p()[k] - Manufactured::pressure(mesh.point(k))) * mesh.volume(k), volume += mesh.volume(k);
   offset /= volume;
-  Errors e{0, 0, 0, 0, {}, steps};
+  Errors e{0, 0, 0, 0, {}};
   for (std::size_t k = 0; k < mesh.nodes(); ++k) {
     const Vector3d dv = flow.velocity_at(k) - Manufactured::velocity(mesh.point(k));
     const double dp = flow.p()[k] - offset - Manufactured::pressure(mesh.point(k));
@@ -119,9 +110,46 @@ Errors manufactured_errors(int n, PseudoTime stepping = PseudoTime::Global, bool
     e.p_max = std::max(e.p_max, std::abs(dp));
     e.p_l2 += dp * dp * mesh.volume(k);
   }
-  UNSCOPED_INFO(n << "^3: steady after " << steps << " steps; largest pressure error at " << e.where);
   e.v_l2 = std::sqrt(e.v_l2 / volume);
   e.p_l2 = std::sqrt(e.p_l2 / volume);
+  return e;
+}
+
+// With the near-wall correction (FlowOptions::near_wall_closed): the cube is a closed domain.
+Errors manufactured_errors(int n, const Marching& how = {}) {
+  const double nu = 0.1;
+  const DualMesh3d mesh(block_of(n, warped));
+  const Manufactured m{nu};
+  std::vector<BoundaryCondition3d> sides(6, BoundaryCondition3d::inlet(std::function<Vector3d(const Vector3d&)>(Manufactured::velocity)));
+  const double h_min = 0.4 / (n - 1);
+  const bool local = how.stepping == PseudoTime::Local;
+  FlowOptions o = tight(1 / nu, local ? 1.0 : std::min(0.1, 8 * h_min * h_min / nu));
+  o.local_viscous_number = local ? how.local_number : 0;
+  o.near_wall_closed = true;
+  // One predictor sweep: the second (the default, for time accuracy on skewed grids) leaves the
+  // steady solution as it is (17^3 to the last digit) and costs a momentum solve. With two, the
+  // 33^3 grid settles (in 176 steps) only since the non-orthogonal diffusion is re-evaluated before
+  // every corrector (FlowOptions::nonorthogonal_in_correctors): without that, |dv/dt| stayed at
+  // 0.05-0.1 after 575 steps (docs/flow-solver.md, known defect 5).
+  o.nonorthogonal_sweeps = 1;
+  o.nonorthogonal_in_correctors = how.nonorthogonal_in_correctors;
+  IncompressibleFlow3d flow(mesh, sides, o, how.comm);
+  flow.set_source([m](const Vector3d& x, double) { return m.source(x); });
+  int steps = 0, rank = 0;
+  MPI_Comm_rank(how.comm, &rank);
+  for (; steps < 2000; ++steps) {
+    const double change = flow.step().velocity_change;
+    if (change < how.tolerance) break;
+    if (n > 41 && steps % 25 == 0) {  // hours-long runs: how far the march has come
+      const Errors now = errors_of(mesh, flow);
+      if (rank == 0)
+        std::fprintf(stderr, "%d^3: step %d, |dv/dt| %.3g; errors: velocity max %.6g, L2 %.6g; pressure max %.6g (%s), L2 %.6g\n", n, steps,
+                     change, now.v_max, now.v_l2, now.p_max, now.where.c_str(), now.p_l2);
+    }
+  }
+  Errors e = errors_of(mesh, flow);
+  e.steps = steps;
+  UNSCOPED_INFO(n << "^3: steady after " << steps << " steps; largest pressure error at " << e.where);
   return e;
 }
 
@@ -130,8 +158,8 @@ struct Orders {
   Errors fine;
 };
 
-Orders manufactured_orders(int coarse_n, int fine_n, PseudoTime stepping = PseudoTime::Global) {
-  const Errors c = manufactured_errors(coarse_n, stepping), f = manufactured_errors(fine_n, stepping);
+Orders manufactured_orders(int coarse_n, int fine_n, const Marching& how = {}) {
+  const Errors c = manufactured_errors(coarse_n, how), f = manufactured_errors(fine_n, how);
   const double r = std::log(double(fine_n - 1) / (coarse_n - 1));
   const Orders o{std::log(c.v_max / f.v_max) / r, std::log(c.v_l2 / f.v_l2) / r, std::log(c.p_max / f.p_max) / r, std::log(c.p_l2 / f.p_l2) / r, f};
   UNSCOPED_INFO("errors " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << c.v_max << " -> " << f.v_max << ", L2 " << c.v_l2 << " -> "
@@ -141,8 +169,8 @@ Orders manufactured_orders(int coarse_n, int fine_n, PseudoTime stepping = Pseud
 }
 
 // The issue's targets on one pair: velocity orders >= 1.9, pressure >= 1.8 (L2 and max).
-void check_issue_targets(int coarse_n, int fine_n, PseudoTime stepping) {
-  const Orders o = manufactured_orders(coarse_n, fine_n, stepping);
+void check_issue_targets(int coarse_n, int fine_n, const Marching& how) {
+  const Orders o = manufactured_orders(coarse_n, fine_n, how);
   WARN("observed orders " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max
                           << ", L2 " << o.p_l2);
   CHECK(o.v_l2 >= 1.9);
@@ -196,7 +224,7 @@ TEST_CASE("local pseudo-time steps reach the 3D manufactured solution in fewer s
   // max 1.98, pressure max 1.89; on 17^3 the velocity errors within 0.2 %, the pressure max
   // 0.0916 against 0.0930 (the Rhie-Chow smoothing's D = V / a_P depends on the step). 33^3: 199
   // steps instead of 390, 41^3: 143 instead of about 650.
-  const Orders global = manufactured_orders(9, 17), local = manufactured_orders(9, 17, PseudoTime::Local);
+  const Orders global = manufactured_orders(9, 17), local = manufactured_orders(9, 17, {.stepping = PseudoTime::Local});
   CHECK(local.fine.steps < 0.6 * global.fine.steps);
   CHECK(local.v_l2 >= 1.9);
   CHECK(local.v_max >= 1.9);
@@ -210,7 +238,7 @@ TEST_CASE("local pseudo-time steps reach the 3D manufactured solution in fewer s
 TEST_CASE("re-evaluating the non-orthogonal diffusion before the correctors leaves a steady state as it is", "[flow3d][mms]") {
   // FlowOptions::nonorthogonal_in_correctors changes the step map, not its fixed point: the same
   // steady solution on the warped 9^3 cube (to the steady tolerance, |dv/dt| < 1e-9).
-  const Errors with = manufactured_errors(9, PseudoTime::Global, true), without = manufactured_errors(9, PseudoTime::Global, false);
+  const Errors with = manufactured_errors(9), without = manufactured_errors(9, {.nonorthogonal_in_correctors = false});
   CHECK(with.v_max == Approx(without.v_max).epsilon(1e-6));
   CHECK(with.p_max == Approx(without.p_max).epsilon(1e-6));
   CHECK(with.v_l2 == Approx(without.v_l2).epsilon(1e-6));
@@ -228,7 +256,7 @@ TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {
   // 1.70) still rise (docs/flow-solver.md, "3D"). Before the boundary faces' full first moments
   // (2026-12-18): velocity max 2.06, pressure L2 2.20, max 1.17 (0.173 -> 0.077 on an edge: known
   // defect 4).
-  check_issue_targets(17, 33, PseudoTime::Local);
+  check_issue_targets(17, 33, {.stepping = PseudoTime::Local});
 }
 
 TEST_CASE("a 3D manufactured solution, 21^3 -> 41^3", "[.][mms3d_fine]") {
@@ -238,7 +266,21 @@ TEST_CASE("a 3D manufactured solution, 21^3 -> 41^3", "[.][mms3d_fine]") {
   // L2 0.00174 -> 0.000437 (1.99); pressure max 0.0610 -> 0.0183 (1.74, on the edge of the test
   // above), L2 0.00526 -> 0.00110 (2.25): the pressure max check fails. One step everywhere: 1.91,
   // 1.99, 1.75, 2.27.
-  check_issue_targets(21, 41, PseudoTime::Local);
+  check_issue_targets(21, 41, {.stepping = PseudoTime::Local});
+}
+
+TEST_CASE("a 3D manufactured solution, 33^3 -> 65^3", "[.][mms3d_65]") {
+  // The next pair after [mms3d], on two ranks (65^3 is 274625 nodes, about 4 s a step):
+  //   mpirun -np 2 build/tests/unit_tests "[mms3d_65]"     (scripts/validate.sh mms3d_65)
+  // At N = 4 the 65^3 march grows a pressure mode after step 100 (known defect 5), so N = 2. Its
+  // last decades are slow (|dv/dt| 1.9e-7 -> 1.65e-7 over steps 525 ... 550) while the errors
+  // hardly move (by less than 3e-5 of themselves over those steps), hence the tolerance 1e-7
+  // (about 650 steps, 45 minutes). Measured 2026-12-21 (33^3 steady in 314 steps; 65^3 at step 550):
+  // velocity max 0.00168718 -> 0.00043632 (order 1.95), L2 0.00068029 -> 0.00017262 (1.98);
+  // pressure max 0.027317 -> 0.0081834 (1.74, on the edge at (n-1, 0, n-3) both times), L2
+  // 0.0018027 -> 0.00041269 (2.13): the pressure max check fails. There e / h^2 is 28.0 and 33.5:
+  // the fit of [mms3d] (35.4 - 240 h) predicted 31.7 and an order of 1.82.
+  check_issue_targets(33, 65, {.stepping = PseudoTime::Local, .local_number = 2, .tolerance = 1e-7, .comm = MPI_COMM_WORLD});
 }
 
 TEST_CASE("a 3D run restored from a checkpoint continues exactly as the uninterrupted run", "[flow3d][restart]") {
