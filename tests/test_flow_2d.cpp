@@ -348,6 +348,8 @@ TEST_CASE("manufactured solution on the warped square, 33 -> 65", "[.][mms_warpe
 // The CI test's grid refined once more. Measured 2026-12-21 (N = 2; at 4 65 x 65 does not settle):
 // velocity max 2.00, L2 2.00; pressure L2 1.94, but max 0.94 (0.0140 -> 0.0073, on 65 x 65 at
 // (1, 2), next to the 41-degree corner (0, 0); the same at N = 1): the pressure max check fails.
+// On 129 x 129 (a probe, not a test: 25 minutes) 0.00297, again at (1, 2): order 1.30 from 65
+// (known defect 9, docs/flow-solver.md).
 TEST_CASE("manufactured solution on the skewed square, 33 -> 65", "[.][mms_skewed]") {
   check_issue_targets_2d([](int n) { return skewed_block(n, n); }, 2);
 }
