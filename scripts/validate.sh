@@ -23,7 +23,7 @@
 #                                     cube-sphere grids, far field at 10 D, vs Johnson & Patel (1999)
 #   scripts/validate.sh mms3d         the 3D manufactured solution on the warped cube, 17^3 -> 33^3
 #   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (5 minutes, local pseudo-time steps)
-#   scripts/validate.sh mms3d_65      the same, 33^3 -> 65^3 on two MPI ranks (about 40 minutes)
+#   scripts/validate.sh mms3d_65      the same, 33^3 -> 65^3 on two MPI ranks (about 45 minutes)
 #   scripts/validate.sh mms2d         the 2D manufactured solution on the unit square, 33 -> 65 -> 129
 #   scripts/validate.sh mms_squares   ... on the warped and the skewed square, 33 -> 65 (local pseudo-time steps)
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
