@@ -24,8 +24,10 @@
 #   scripts/validate.sh mms3d         the 3D manufactured solution on the warped cube, 17^3 -> 33^3
 #   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (5 minutes, local pseudo-time steps)
 #   scripts/validate.sh mms3d_65      the same, 33^3 -> 65^3 on two MPI ranks (about 45 minutes)
+#   scripts/validate.sh mms3d_97      the same, 49^3 -> 97^3 on two MPI ranks, from the exact solution (about an hour)
 #   scripts/validate.sh mms2d         the 2D manufactured solution on the unit square, 33 -> 65 -> 129
 #   scripts/validate.sh mms_squares   ... on the warped and the skewed square, 33 -> 65 (local pseudo-time steps)
+#   scripts/validate.sh mms_corner    the skewed square's largest pressure error, 65 -> 257 (known defect 9; 10 minutes)
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -487,10 +489,15 @@ mms3d() { orders_test mms3d "[mms3d]"; }
 mms3d_fine() { orders_test mms3d_fine "[mms3d_fine]"; }
 # ... and 33^3 -> 65^3 on two ranks ([mms3d_65]; every 25 steps of 65^3 its errors go to output.txt).
 mms3d_65() { LAUNCH="env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2" orders_test mms3d_65 "[mms3d_65]"; }
+# ... and 49^3 -> 97^3 on two ranks, each grid started from the exact solution ([mms3d_97]).
+mms3d_97() { LAUNCH="env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2" orders_test mms3d_97 "[mms3d_97]"; }
 # The 2D one on the unit square, 33 -> 65 -> 129 at nu dt / h^2 = 12.8 (tests/test_flow_2d.cpp [mms2d]).
 mms2d() { orders_test mms2d "[mms2d]"; }
 # ... on the warped and the skewed square, 33 -> 65 (known defects 1 and 9; [mms_warped], [mms_skewed]).
 mms_squares() { orders_test mms_squares "[mms_warped],[mms_skewed]"; }
+# ... the skewed square's largest pressure error (by its acute corner) on 65 ... 257, from the exact
+# solution (known defect 9; [mms_skewed_corner]).
+mms_corner() { orders_test mms_corner "[mms_skewed_corner]"; }
 
 # The buoyancy of a sphere under overlapping patches (cases/sphere_buoyancy, issue 6): the pressure
 # force at the end against (4/3) pi R^3, R = 0.5, within 0.5 %.
@@ -519,7 +526,9 @@ case "$name" in
   mms3d) mms3d ;;
   mms3d_fine) mms3d_fine ;;
   mms3d_65) mms3d_65 ;;
+  mms3d_97) mms3d_97 ;;
   mms2d) mms2d ;;
   mms_squares) mms_squares ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms3d_65 | mms2d | mms_squares" >&2; exit 2 ;;
+  mms_corner) mms_corner ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms3d_65 | mms3d_97 | mms2d | mms_squares | mms_corner" >&2; exit 2 ;;
 esac

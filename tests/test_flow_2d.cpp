@@ -168,7 +168,7 @@ namespace {
 // free), p = sin(pi x) sin(pi y) / 2, with the body force S = (v.grad)v + grad p - nu lap v.
 struct Errors {
   double u_max, u_l2, p_max, p_l2;
-  int steps = 0;  // pseudo-time steps to |dv/dt| < 1e-10
+  int steps = 0;  // pseudo-time steps marched (to |dv/dt| < Marching::tolerance)
   std::string where = {};  // the largest pressure error's node
 };
 
@@ -180,6 +180,11 @@ struct Marching {
   bool time_consistent_smoothing = true;
   double local_number = 0;  // FlowOptions::local_viscous_number
   bool near_wall_closed = false;
+  // Start from the exact solution rather than from rest (the same steady state: test "... from
+  // rest or from the exact solution ..."); march until |dv/dt| < tolerance or max_steps.
+  bool from_exact = false;
+  double tolerance = 1e-10;
+  int max_steps = 5000;
 };
 
 Errors manufactured_errors(const StructuredBlock& block, double nu, Marching how = {}) {
@@ -205,9 +210,14 @@ Errors manufactured_errors(const StructuredBlock& block, double nu, Marching how
     return Eigen::Vector2d(pi * sx * cx + 0.5 * pi * cx * sy + 2 * pi * pi * nu * sx * cy,
                            pi * sy * cy + 0.5 * pi * sx * cy - 2 * pi * pi * nu * cx * sy);
   });
+  if (how.from_exact)
+    for (std::size_t k = 0; k < mesh.nodes(); ++k) {
+      const Eigen::Vector2d v = exact_v(mesh.point(k));
+      flow.u()[k] = v.x(), flow.v()[k] = v.y(), flow.p()[k] = exact_p(mesh.point(k));
+    }
   int steps = 0;
-  for (; steps < 5000; ++steps)
-    if (flow.step().velocity_change < 1e-10) break;
+  for (; steps < how.max_steps; ++steps)
+    if (flow.step().velocity_change < how.tolerance) break;
   double offset = 0, volume = 0;
   for (std::size_t k = 0; k < mesh.nodes(); ++k) offset += (flow.p()[k] - exact_p(mesh.point(k))) * mesh.volume(k), volume += mesh.volume(k);
   offset /= volume;
@@ -260,6 +270,25 @@ TEST_CASE("a manufactured solution on a skewed and stretched grid with curved si
   CHECK(order_p_l2 >= 1.8);
   CHECK(fine.u_max < 0.004);
   CHECK(fine.p_max < 0.015);
+}
+
+TEST_CASE("the manufactured solution's steady state is the same from rest or from the exact solution", "[flow2d][mms]") {
+  // The finer grids' studies start from the exact solution (Marching::from_exact): only the
+  // O(h^2) difference to the discrete steady state has to decay. That state must not depend on
+  // where the march starts. Measured 2026-12-21 on the skewed 17 x 17 grid: every error equal to
+  // 1e-9, steady after 34 and 25 steps.
+  const Marching rest{.dt = 1, .local_number = 4, .near_wall_closed = true};
+  Marching exact = rest;
+  exact.from_exact = true;
+  const StructuredBlock block = skewed_block(17, 17);
+  const Errors a = manufactured_errors(block, 0.1, rest), b = manufactured_errors(block, 0.1, exact);
+  INFO("from rest: " << a.steps << " steps, velocity max " << a.u_max << ", pressure max " << a.p_max << "; from the exact solution: " << b.steps
+                     << " steps, " << b.u_max << ", " << b.p_max);
+  CHECK(std::abs(a.u_max - b.u_max) < 1e-9);
+  CHECK(std::abs(a.u_l2 - b.u_l2) < 1e-9);
+  CHECK(std::abs(a.p_max - b.p_max) < 1e-9);
+  CHECK(std::abs(a.p_l2 - b.p_l2) < 1e-9);
+  CHECK(b.steps < a.steps);
 }
 
 TEST_CASE("with the time-consistent pressure smoothing a steady state hardly depends on the pseudo-time step", "[flow2d][mms]") {
@@ -352,6 +381,33 @@ TEST_CASE("manufactured solution on the warped square, 33 -> 65", "[.][mms_warpe
 // (known defect 9, docs/flow-solver.md).
 TEST_CASE("manufactured solution on the skewed square, 33 -> 65", "[.][mms_skewed]") {
   check_issue_targets_2d([](int n) { return skewed_block(n, n); }, 2);
+}
+
+// Known defect 9's pedestal by the acute corner on grids a march from rest does not reach here
+// (257 x 257: about 17000 steps). From the exact solution the pedestal settles within tens of
+// steps (129 x 129: 0.00297 after 60 steps, as after the 4316 steps from rest), while the slow
+// global modes that keep |dv/dt| up hardly touch it; each grid is marched 60 and 120 steps and
+// the two must agree to 1 %. About 10 minutes. Measured 2026-12-21: 0.0073154 / 0.00295819 /
+// 0.00101512 at (1, 2) (60 steps: 0.00731156 / 0.00294192 / 0.00101755), orders 1.31 and 1.54:
+// the order check fails. 513 x 513 is not settled after 120 steps (0.000344 after 60, 0.000330
+// after 120: order >= 1.62 from 257).
+TEST_CASE("the skewed square's largest pressure error, 65 -> 257", "[.][mms_skewed_corner]") {
+  std::vector<double> largest;
+  for (int n : {65, 129, 257}) {
+    Marching how{.dt = 1, .local_number = 2, .near_wall_closed = true, .from_exact = true, .tolerance = 0, .max_steps = 60};
+    const Errors early = manufactured_errors(skewed_block(n, n), 0.1, how);
+    how.max_steps = 120;
+    const Errors later = manufactured_errors(skewed_block(n, n), 0.1, how);
+    WARN(n << " x " << n << ": pressure max " << early.p_max << " after 60 steps, " << later.p_max << " after 120, at " << later.where
+           << "; pressure L2 " << later.p_l2 << ", velocity max " << later.u_max);
+    CHECK(std::abs(later.p_max - early.p_max) < 0.01 * later.p_max);
+    largest.push_back(later.p_max);
+  }
+  for (std::size_t g = 1; g < largest.size(); ++g) {
+    const double order = std::log2(largest[g - 1] / largest[g]);
+    WARN("observed orders " << (32 << g) + 1 << " -> " << (64 << g) + 1 << ": pressure max " << order);
+    if (g + 1 == largest.size()) CHECK(order >= 1.8);
+  }
 }
 
 TEST_CASE("a diverging run stops with the step, the variable and the grid point", "[flow2d][errors]") {

@@ -91,6 +91,10 @@ struct Marching {
   double tolerance = 1e-9;    // steady once max |dv/dt| is below it
   bool nonorthogonal_in_correctors = true;
   MPI_Comm comm = MPI_COMM_SELF;  // all ranks compute the errors, from the gathered fields
+  // Start from the exact solution rather than from rest: only the O(h^2) difference to the
+  // steady state has to decay, and that state is the same (2D CI test "... from rest or from the
+  // exact solution ..."; 33^3 at N = 2: the same errors to six digits, 263 steps instead of 314).
+  bool from_exact = false;
 };
 
 // The errors of the flow's velocity and pressure (this less its volume mean) at every node
@@ -135,6 +139,12 @@ Errors manufactured_errors(int n, const Marching& how = {}) {
   o.nonorthogonal_in_correctors = how.nonorthogonal_in_correctors;
   IncompressibleFlow3d flow(mesh, sides, o, how.comm);
   flow.set_source([m](const Vector3d& x, double) { return m.source(x); });
+  if (how.from_exact)
+    for (std::size_t k = 0; k < mesh.nodes(); ++k) {
+      const Vector3d v = Manufactured::velocity(mesh.point(k));
+      for (int c = 0; c < 3; ++c) flow.velocity(c)[k] = v[c];
+      flow.p()[k] = Manufactured::pressure(mesh.point(k));
+    }
   int steps = 0, rank = 0;
   MPI_Comm_rank(how.comm, &rank);
   for (; steps < 2000; ++steps) {
@@ -281,6 +291,19 @@ TEST_CASE("a 3D manufactured solution, 33^3 -> 65^3", "[.][mms3d_65]") {
   // 0.0018027 -> 0.00041269 (2.13): the pressure max check fails. There e / h^2 is 28.0 and 33.5:
   // the fit of [mms3d] (35.4 - 240 h) predicted 31.7 and an order of 1.82.
   check_issue_targets(33, 65, {.stepping = PseudoTime::Local, .local_number = 2, .tolerance = 1e-7, .comm = MPI_COMM_WORLD});
+}
+
+TEST_CASE("a 3D manufactured solution, 49^3 -> 97^3", "[.][mms3d_97]") {
+  // A finer pair than [mms3d_65], started from the exact solution (Marching::from_exact), on two
+  // ranks: mpirun -np 2 build/tests/unit_tests "[mms3d_97]" (scripts/validate.sh mms3d_97; about
+  // an hour: 97^3 is 912673 nodes, about 16 s a step). From the exact solution the errors settle
+  // long before |dv/dt| is small: 49^3's at |dv/dt| 6e-6 (step 100) are within 1.3e-4 of
+  // themselves at 1e-7 (step 151), hence the tolerance 1e-5. Measured 2026-12-21 (at tolerance
+  // 1e-7; 97^3 stopped at step 125, |dv/dt| 1.0e-4, its velocity errors then moving by 0.4-0.9 %
+  // per 25 steps, less each time): velocity max 0.000767054 -> 0.000195129 (order 1.97), L2
+  // 0.000304983 -> 7.60724e-05 (2.00); pressure max 0.0136235 -> 0.0039344 (1.79, on the edge at
+  // (n-1, 0, n-3) both times), L2 0.00075204 -> 0.000180204 (2.06): the pressure max check fails.
+  check_issue_targets(49, 97, {.stepping = PseudoTime::Local, .local_number = 2, .tolerance = 1e-5, .comm = MPI_COMM_WORLD, .from_exact = true});
 }
 
 TEST_CASE("a 3D run restored from a checkpoint continues exactly as the uninterrupted run", "[flow3d][restart]") {

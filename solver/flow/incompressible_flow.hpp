@@ -235,6 +235,7 @@ class IncompressibleFlow {
   std::vector<double>& u() { return vel_[0]; }
   std::vector<double>& v() { return vel_[1]; }
   const std::vector<double>& p() const { return p_; }
+  std::vector<double>& p() { return p_; }  // initial fields, as u() and v()
   Vector velocity_at(std::size_t node) const;
   // max over nodes of dt * (outflow through the dual cell) / volume (collective)
   double max_cfl() const;
