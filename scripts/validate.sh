@@ -27,7 +27,7 @@
 #   scripts/validate.sh mms3d_97      the same, 49^3 -> 97^3 on two MPI ranks, from the exact solution (about an hour)
 #   scripts/validate.sh mms2d         the 2D manufactured solution on the unit square, 33 -> 65 -> 129
 #   scripts/validate.sh mms_squares   ... on the warped and the skewed square, 33 -> 65 (local pseudo-time steps)
-#   scripts/validate.sh mms_corner    the skewed square's largest pressure error, 65 -> 257 (known defect 9; 10 minutes)
+#   scripts/validate.sh mms_corner    the skewed square's largest pressure error, 65 -> 257 (known defect 9; 5 minutes)
 # REUSE=1 compares and plots the runs already in validation/<name>/ without running them again.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -387,7 +387,7 @@ TEST_CASE("manufactured solution on the skewed square, 33 -> 65", "[.][mms_skewe
 // (257 x 257: about 17000 steps). From the exact solution the pedestal settles within tens of
 // steps (129 x 129: 0.00297 after 60 steps, as after the 4316 steps from rest), while the slow
 // global modes that keep |dv/dt| up hardly touch it; each grid is marched 60 and 120 steps and
-// the two must agree to 1 %. About 10 minutes. Measured 2026-12-21: 0.0073154 / 0.00295819 /
+// the two must agree to 1 %. About 5 minutes. Measured 2026-12-21: 0.0073154 / 0.00295819 /
 // 0.00101512 at (1, 2) (60 steps: 0.00731156 / 0.00294192 / 0.00101755), orders 1.31 and 1.54:
 // the order check fails. 513 x 513 is not settled after 120 steps (0.000344 after 60, 0.000330
 // after 120: order >= 1.62 from 257).
