@@ -16,6 +16,8 @@
 #   scripts/benchmark_cavity.sh --3d [sizes...]
 #                                               the lid-driven cube (3D solver), n^3 points, default
 #                                               17 33 65, 25 steps from rest at dt 0.02
+# SOLVER_KEYS adds case-file keys to the runs' `solver:` section, e.g.
+#   SOLVER_KEYS="quadratic_face_fluxes: false" scripts/benchmark_cavity.sh --3d 33
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
@@ -38,7 +40,7 @@ flow: {reynolds: 100}
 boundaries:
   - {side: jmax, type: wall, velocity: [1, 0, 0]}
 time: {step: $dt, end: $end}
-solver: {progress_every: 1000}
+solver: {progress_every: 1000${SOLVER_KEYS:+, $SOLVER_KEYS}}
 YAML
   if [ "${RANKS:-1}" -gt 1 ]; then
     OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np "$RANKS" "$towtank" run "$work/c$n.yaml" --output "$work/o$n" >/dev/null

@@ -174,6 +174,51 @@ TEST_CASE("dual faces' second moments are those of the faces' rectangles on box 
   }
 }
 
+TEST_CASE("boundary faces' second moments about their nodes are those of their rectangles on box grids", "[mesh3d]") {
+  // A boundary node's face on a side of the box is, along each tangential direction d, the
+  // interval [-h_d / 2, h_d / 2] about the node, or its half [0, h_d / 2] (or [-h_d / 2, 0]) at
+  // the side's edges: integral of s_d^2 = (b^3 - a^3) / 3 times the other direction's length, and
+  // of s_d s_e the product of the intervals' first moments (b^2 - a^2) / 2. 2D: the same for the
+  // boundary segment. (The outlets' quadratic face fluxes take these.)
+  const double hx = 0.25, hy = 0.4, hz = 0.1;
+  const Eigen::Vector3d h(hx, hy, hz), size = 4 * h;
+  auto interval = [](double x, double hd, double end) {  // [a, b] of the face about the node at x
+    return std::pair<double, double>{x < 1e-12 ? 0.0 : -hd / 2, x > end - 1e-12 ? 0.0 : hd / 2};
+  };
+  const DualMesh3d box(whole([&](double s, double t, double r) { return Eigen::Vector3d(size.x() * s, size.y() * t, size.z() * r); }, 5, 5, 5));
+  int checked = 0;
+  for (const auto& e : box.boundary_faces()) {
+    int normal = 0;
+    e.area.cwiseAbs().maxCoeff(&normal);
+    const Eigen::Vector3d x = box.point(e.node);
+    Eigen::Vector3d length = Eigen::Vector3d::Zero(), first = Eigen::Vector3d::Zero(), second = Eigen::Vector3d::Zero();
+    for (int d = 0; d < 3; ++d) {
+      if (d == normal) continue;
+      const auto [a, b] = interval(x[d], h[d], size[d]);
+      length[d] = b - a, first[d] = (b * b - a * a) / 2, second[d] = (b * b * b - a * a * a) / 3;
+    }
+    Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
+    for (int d = 0; d < 3; ++d)
+      for (int c = 0; c < 3; ++c) {
+        if (d == normal || c == normal) continue;
+        const int other = 3 - normal - d;
+        expected(d, c) = d == c ? second[d] * length[other] : first[d] * first[c];
+      }
+    CHECK((e.second_moment - expected).norm() < 1e-15);
+    ++checked;
+  }
+  CHECK(checked == 6 * 25);  // every node of each side once per side
+  const DualMesh2d plane(block_of("plane", 5, 5, 1, [&](int i, int j, int) { return Eigen::Vector3d(hx * i, hy * j, 0); }));
+  for (const auto& e : plane.boundary_faces()) {
+    const int along = std::abs(e.area.x()) > std::abs(e.area.y()) ? 1 : 0;  // the tangent
+    const double hd = along == 0 ? hx : hy;
+    const auto [a, b] = interval(plane.point(e.node)[along], hd, 4 * hd);
+    Eigen::Matrix2d expected = Eigen::Matrix2d::Zero();
+    expected(along, along) = (b * b * b - a * a * a) / 3;
+    CHECK((e.second_moment - expected).norm() < 1e-15);
+  }
+}
+
 TEST_CASE("two 3D blocks joined at a turned interface are the one-block mesh", "[mesh3d]") {
   const int n = 9, m = 7, l = 5, h = 4;
   const StructuredBlock one = whole(warped, n, m, l);

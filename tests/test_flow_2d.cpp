@@ -349,7 +349,7 @@ struct WallErrors {
   double p_l2 = 0, v_l2 = 0;
 };
 
-WallErrors closed_square_errors(const StructuredBlock& block, double dt, bool near_wall_closed) {
+WallErrors closed_square_errors(const StructuredBlock& block, double dt, bool near_wall_closed, bool quadratic = false) {
   const Unsteady m{0.1};
   const DualMesh2d mesh(block);
   FlowOptions o;
@@ -357,6 +357,7 @@ WallErrors closed_square_errors(const StructuredBlock& block, double dt, bool ne
   o.time_step = dt;
   o.pressure_tolerance = o.momentum_tolerance = 1e-11;
   o.near_wall_closed = near_wall_closed;
+  o.quadratic_face_fluxes = quadratic;
   IncompressibleFlow2d flow(mesh, std::vector<BoundaryCondition2d>(4), o);
   flow.set_source([m](const Eigen::Vector2d& x, double) { return m.source(x, 0.0); });
   int steps = 0;
@@ -387,28 +388,40 @@ WallErrors closed_square_errors(const StructuredBlock& block, double dt, bool ne
 }  // namespace
 
 TEST_CASE("a closed square's wall pressure converges at second order with the near-wall correction", "[flow2d][mms]") {
-  // 17 -> 33 (2 s): 0.074 -> 0.018 with it, order 2.0; 0.25 -> 0.108 without, order 1.2.
-  auto order = [](bool near_wall_closed) {
-    const WallErrors coarse = closed_square_errors(square(17), 0.05, near_wall_closed), fine = closed_square_errors(square(33), 0.05, near_wall_closed);
-    UNSCOPED_INFO("near_wall_closed " << near_wall_closed << ": wall pressure " << coarse.p_wall << " -> " << fine.p_wall << " (" << fine.where
-                                      << "), inside " << coarse.p_inside << " -> " << fine.p_inside << ", velocity " << coarse.v_max << " -> "
-                                      << fine.v_max);
-    CHECK(fine.steps < 3000);
-    return std::log2(coarse.p_wall / fine.p_wall);
+  // Without the quadratic face fluxes, 17 -> 33 (2 s): 0.074 -> 0.018 with it, order 2.0; 0.25 ->
+  // 0.108 without, order 1.2. With them (the default since 2026-12-22) the wall rows' error is
+  // that of the correction without it: 0.0569 -> 0.0182 (order 1.64; 33 -> 65 0.00537, 1.76),
+  // and 0.0564 -> 0.0182 with it; unit_tests "[wall_pressure]" for 65.
+  struct Walls {
+    double order, fine;
   };
-  const double with = order(true), without = order(false);
-  CHECK(with > 1.9);
-  CHECK(without < 1.4);  // known defect 4 where the option is off: if this fails, the default got better
+  auto walls = [](bool near_wall_closed, bool quadratic) {
+    const WallErrors coarse = closed_square_errors(square(17), 0.05, near_wall_closed, quadratic),
+                     fine = closed_square_errors(square(33), 0.05, near_wall_closed, quadratic);
+    UNSCOPED_INFO("near_wall_closed " << near_wall_closed << ", quadratic " << quadratic << ": wall pressure " << coarse.p_wall << " -> "
+                                      << fine.p_wall << " (" << fine.where << "), inside " << coarse.p_inside << " -> " << fine.p_inside
+                                      << ", velocity " << coarse.v_max << " -> " << fine.v_max);
+    CHECK(fine.steps < 3000);
+    return Walls{std::log2(coarse.p_wall / fine.p_wall), fine.p_wall};
+  };
+  const Walls with = walls(true, false), without = walls(false, false), quadratic = walls(false, true);
+  CHECK(with.order > 1.9);
+  CHECK(without.order < 1.4);  // known defect 4 where both are off
+  CHECK(quadratic.order > 1.6);
+  CHECK(quadratic.fine < 0.2 * without.fine);
+  CHECK(quadratic.fine < 1.05 * with.fine);
 }
 
-// unit_tests "[wall_pressure]" (hidden: 17, 33, 65 with and without the correction, 20 s).
+// unit_tests "[wall_pressure]" (hidden: 17, 33, 65 with and without the correction, with and
+// without the quadratic face fluxes, 40 s).
 TEST_CASE("wall pressure of a closed square, three grids", "[.][wall_pressure]") {
+  for (bool quadratic : {false, true})
   for (bool near_wall_closed : {false, true})
     for (int n : {17, 33, 65}) {
       const double h = 1.0 / (n - 1);
-      const WallErrors e = closed_square_errors(square(n), std::min(0.05, 10 * h * h / 0.1), near_wall_closed);
-      std::printf("near_wall_closed %d, %d: %d steps: pressure error on the walls %.4e (%s), inside %.4e (%s); velocity %.4e (%s); L2 p %.4e v %.4e\n",
-                  near_wall_closed, n, e.steps, e.p_wall, e.where.c_str(), e.p_inside, e.where_inside.c_str(), e.v_max, e.where_v.c_str(),
+      const WallErrors e = closed_square_errors(square(n), std::min(0.05, 10 * h * h / 0.1), near_wall_closed, quadratic);
+      std::printf("quadratic %d, near_wall_closed %d, %d: %d steps: pressure error on the walls %.4e (%s), inside %.4e (%s); velocity %.4e (%s); L2 p %.4e v %.4e\n",
+                  quadratic, near_wall_closed, n, e.steps, e.p_wall, e.where.c_str(), e.p_inside, e.where_inside.c_str(), e.v_max, e.where_v.c_str(),
                   std::sqrt(e.p_l2), std::sqrt(e.v_l2));
       std::fflush(stdout);
     }

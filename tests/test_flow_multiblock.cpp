@@ -155,8 +155,12 @@ namespace {
 double poiseuille(double y) { return 6 * y * (1 - y); }
 
 // Steady flow from a parabolic inlet to an outlet; returns max |u - exact| and checks v and dp/dx.
-double poiseuille_error(const DualMesh2d& mesh, std::vector<BoundaryCondition2d> bc, double re) {
-  IncompressibleFlow2d flow(mesh, std::move(bc), quiet(re, 0.1));
+// With the quadratic face fluxes (the default) or without: both are exact for it (the outlet's
+// boundary faces take their quadratic part too).
+double poiseuille_error(const DualMesh2d& mesh, std::vector<BoundaryCondition2d> bc, double re, bool quadratic) {
+  FlowOptions o = quiet(re, 0.1);
+  o.quadratic_face_fluxes = quadratic;
+  IncompressibleFlow2d flow(mesh, std::move(bc), o);
   CHECK(steady(flow, 1e-9, 3000) < 3000);
   double err = 0;
   for (std::size_t n = 0; n < mesh.nodes(); ++n) {
@@ -175,7 +179,7 @@ TEST_CASE("Poiseuille flow across an interface of turned blocks is exact", "[flo
   std::vector<BoundaryCondition2d> bc(8, BoundaryCondition2d::wall());
   bc[DualMesh2d::patch(0, Side::IMin)] = inlet;
   bc[DualMesh2d::patch(1, Side::JMin)] = BoundaryCondition2d::outlet();
-  CHECK(poiseuille_error(mesh, bc, 10) < 1e-6);
+  CHECK(poiseuille_error(mesh, bc, 10, GENERATE(false, true)) < 1e-6);
 }
 
 TEST_CASE("a slip plane on the centreline gives the same half channel", "[flow2d][multiblock]") {
@@ -184,7 +188,7 @@ TEST_CASE("a slip plane on the centreline gives the same half channel", "[flow2d
   bc[int(Side::IMin)] = BoundaryCondition2d::inlet([](const Eigen::Vector2d& x) { return Eigen::Vector2d(poiseuille(x.y()), 0); });
   bc[int(Side::IMax)] = BoundaryCondition2d::outlet();
   bc[int(Side::JMax)] = BoundaryCondition2d::slip();
-  CHECK(poiseuille_error(mesh, bc, 10) < 1e-6);
+  CHECK(poiseuille_error(mesh, bc, 10, GENERATE(false, true)) < 1e-6);
 }
 
 namespace {

@@ -178,7 +178,9 @@ TEST_CASE("a uniform stream through a static overset assembly stays uniform", "[
     err = std::max(err, std::hypot(flow.u()[n] - stream.x(), flow.v()[n] - stream.y())), p = std::max(p, std::abs(flow.p()[n]));
   CHECK(err < 1e-10);
   CHECK(p < 1e-9);
-  // The quadratic face fluxes are refused on overset grids, naming the key.
+  // The quadratic face fluxes: left unset (the run above) they are off on overset grids; asked for
+  // there, they are refused, naming the key.
+  REQUIRE_FALSE(o.quadratic_face_fluxes.has_value());
   o.quadratic_face_fluxes = true;
   IncompressibleFlow2d quadratic(mesh, s, o);
   CHECK_THROWS_WITH(quadratic.set_overset(overset_nodes(mesh, assemble_once(a), "test")), Catch::Contains("solver.quadratic_face_fluxes"));

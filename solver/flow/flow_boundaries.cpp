@@ -255,6 +255,7 @@ void IncompressibleFlow<D>::update_boundary_fluxes(std::size_t first, std::size_
       Vector v = boundary_face_given(f) ? bc.velocity_of(mesh_.point(f.node), t) : velocity_at(f.node);
       flux_b_[e] = f.area.dot(v);
       for (std::size_t c = 0; c < D; ++c) flux_b_[e] += boundary_gradient(c, f.node).dot(f.moment.col(static_cast<int>(c)));
+      if (!quadratic_flux_b_.empty()) flux_b_[e] += quadratic_flux_b_[e];  // an outlet's, with the quadratic face fluxes
     }
   }
 }

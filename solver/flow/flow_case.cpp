@@ -167,8 +167,7 @@ config::SectionSpec solver_spec() {
             boolean("quadratic_face_fluxes",
                     "the continuity's face fluxes exact for quadratic velocity: the pressure second order in the max norm at the corners "
                     "of stretched or skewed 2D grids (h^2 |ln h| without; not yet at 3D grids' edges), at two more gradients per "
-                    "velocity component and corrector")
-                .with_default(false),
+                    "velocity component and corrector. Left out: on, except on overset grids (not available there yet)"),
             choice("convection", {"upwind2", "upwind3", "upwind1"},
                    "convection scheme: second-order upwind, third-order upwind-biased (kappa = 1/3) or first-order upwind")
                 .with_default(std::string("upwind2")),
@@ -300,7 +299,7 @@ FlowOptions flow_options(const config::Section& c) {
   o.time_consistent_smoothing = s.get_bool("time_consistent_smoothing");
   o.near_wall_curvature = s.get_bool("near_wall_curvature");
   o.near_wall_closed = s.get_bool("near_wall_closed");
-  o.quadratic_face_fluxes = s.get_bool("quadratic_face_fluxes");
+  if (s.has("quadratic_face_fluxes")) o.quadratic_face_fluxes = s.get_bool("quadratic_face_fluxes");
   const std::string scheme = s.get_text("convection");
   o.convection = scheme == "upwind1" ? Convection::Upwind1 : scheme == "upwind3" ? Convection::Upwind3 : Convection::Upwind2;
   o.local_viscous_number = s.get_real("local_time_step");

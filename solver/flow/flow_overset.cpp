@@ -17,9 +17,12 @@ void IncompressibleFlow<D>::set_overset(OversetNodes nodes) {
       throw InputError("overset side " + mesh_.patch_name(e.patch) + ": " + mesh_.describe(e.node) +
                        " is a field point of the connectivity, so nothing gives its values. Its grid must overlap another one there "
                        "(an overset side's points are receptors); or give the side a boundary condition");
-  if (opt_.quadratic_face_fluxes && !nodes.receptors.empty())
+  // The quadratic face fluxes' gradients' gradients would reach the holes: off on overset grids.
+  if (opt_.quadratic_face_fluxes.value_or(false) && !nodes.receptors.empty())
     throw InputError("solver.quadratic_face_fluxes is not available on overset grids yet (the gradients' gradients would reach the holes); "
-                     "leave it out of the case file for this assembly");
+                     "leave it out of the case file for this assembly (it is then off)");
+  quadratic_fluxes_on_ = opt_.quadratic_face_fluxes.value_or(nodes.receptors.empty());
+  if (!quadratic_fluxes_on_) quadratic_flux_.clear(), quadratic_flux_b_.clear();
   overset_ = std::move(nodes);
   // 3D overset grids: BoomerAMG's strong threshold back at 0.25 (0.5 suits one grid in 3D). On
   // the coarse assembly of cases/translating_sphere (a cube-sphere in a refinement box in a

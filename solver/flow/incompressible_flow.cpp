@@ -56,6 +56,7 @@ IncompressibleFlow<D>::IncompressibleFlow(const Mesh& mesh, std::vector<Boundary
     nonorthogonal_ = nonorthogonal_ || (f.area - alpha_.back() * f.edge).norm() > 1e-10 * f.area.norm();
   }
   for (std::size_t k = 0; k < n; ++k) gradient_stencils_.push_back(mesh_.gradient_stencil(k));
+  quadratic_fluxes_on_ = opt_.quadratic_face_fluxes.value_or(true);
   for (std::size_t k = 0; k < n; ++k) total_volume_ += mesh_.volume(k);
   set_time_steps();
   overset_ = OversetNodes::all_field(n);
@@ -429,7 +430,7 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   // (below) in predicted_f.
   std::vector<double> predicted = velocity_fluxes(h);
   update_near_wall_correction(h);
-  if (opt_.quadratic_face_fluxes) add_quadratic_fluxes(predicted);
+  if (quadratic_fluxes_on_) add_quadratic_fluxes(predicted);
   if (opt_.time_consistent_smoothing)
     for (std::size_t f : local_faces_)
       predicted[f] += face_d(faces[f].a, faces[f].b) * (m.c1 * smoothing_old_[f] + m.c2 * smoothing_prev_[f]) * 0.5 *

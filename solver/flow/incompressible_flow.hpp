@@ -152,8 +152,10 @@ struct FlowOptions {
   // corner where the cells are not square or not orthogonal; a Stokes corner with a divergence
   // there has a pressure ~ log r, and the pressure's max norm converged as h^2 |ln h| (known
   // defect 9). With the three terms, from the latest velocity, it converges at second order (2D;
-  // a 3D box's edges keep an error of their own). Two more gradients per component and corrector.
-  bool quadratic_face_fluxes = false;
+  // a 3D box's edges keep an error of their own). Two more gradients per component and corrector
+  // (+6 % a step on the 2D cavity, +16 % on the 3D cube). Unset: on, except on overset grids,
+  // where they are not available yet (set_overset; set to true there, it is refused).
+  std::optional<bool> quadratic_face_fluxes;
   Convection convection = Convection::Upwind2;
   double momentum_tolerance = 1e-8;
   double pressure_tolerance = 1e-8;
@@ -342,6 +344,8 @@ class IncompressibleFlow {
   std::vector<double> alpha_;                         // |S|^2 / (S . d) per face
   std::vector<double> near_wall_correction_;          // per boundary node, its row's (update_near_wall_correction)
   std::vector<double> quadratic_flux_;                // per face, its flux's quadratic part (update_quadratic_fluxes)
+  std::vector<double> quadratic_flux_b_;              // the same per boundary face, outlets' only (else 0)
+  bool quadratic_fluxes_on_ = true;                   // FlowOptions::quadratic_face_fluxes, resolved (set_overset)
   bool nonorthogonal_ = false;                        // some face has S != alpha_f d (a deferred correction)
   std::vector<typename Mesh::Stencil> gradient_stencils_;  // of every node
   std::vector<double> flux_b_;                        // boundary face fluxes, mesh.boundary_faces() order

@@ -63,6 +63,28 @@ void IncompressibleFlow<D>::update_quadratic_fluxes() {
     }
     quadratic_flux_[f] = flux + 0.5 * (h_normal * face.second_moment).trace();
   }
+  // An outlet's boundary face carries out what its inner faces bring in (its momentum convects
+  // with both): its flux's quadratic part about the node, tr(H_n Q) / 2 (update_boundary_fluxes).
+  // Without it plane Poiseuille flow was not exact at the outlet (u off by 5e-4 on 33 x 9).
+  // Velocity-given faces keep theirs out: their rows take the near-wall correction instead.
+  // Only where the node has an inner face (to an inside node), whose quadratic part it balances:
+  // an outlet's edges and corners have cut faces only, which keep their linear part.
+  const auto& boundary = mesh_.boundary_faces();
+  std::vector<char> inner(n, 0);
+  for (std::size_t f : local_faces_) {
+    const auto& face = mesh_.faces()[f];
+    if (mesh_.on_boundary(face.a) != mesh_.on_boundary(face.b)) inner[face.a] = inner[face.b] = 1;
+  }
+  quadratic_flux_b_.assign(boundary.size(), 0.0);
+  for (std::size_t e = 0; e < boundary.size(); ++e) {
+    const auto& b = boundary[e];
+    const BoundaryKind kind = patches_[static_cast<std::size_t>(b.patch)].kind;
+    if (kind == BoundaryKind::Wall || kind == BoundaryKind::Slip || boundary_face_given(b) || !part_->owns(b.node) || !inner[b.node]) continue;
+    const Vector normal = b.area.normalized();
+    Hessian<D> h_normal = Hessian<D>::Zero();
+    for (std::size_t c = 0; c < D; ++c) h_normal += normal[static_cast<int>(c)] * hessian_at(c, b.node);
+    quadratic_flux_b_[e] = 0.5 * (h_normal * b.second_moment).trace();
+  }
 }
 
 // Adds quadratic_flux_ to the faces' velocity fluxes. A boundary node with a near-wall row

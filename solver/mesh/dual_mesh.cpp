@@ -295,23 +295,24 @@ void DualMesh<D>::build_faces(std::unordered_map<std::uint64_t, std::size_t>& fa
   }
 }
 
-// Boundary pieces with the same node and patch summed (areas and first moments about the node),
-// sorted by node and patch.
+// Boundary pieces with the same node and patch summed (areas, first and second moments about the
+// node), sorted by node and patch.
 template <int D>
 void DualMesh<D>::add_boundary(std::vector<BoundaryFace>& pieces) {
   struct Sum {
     Vector area = Vector::Zero();
-    Matrix moment = Matrix::Zero();
+    Matrix moment = Matrix::Zero(), second_moment = Matrix::Zero();
   };
   std::map<std::pair<std::size_t, int>, Sum> sum;
   for (const BoundaryFace& e : pieces) {
     Sum& s = sum[std::pair{e.node, e.patch}];
     s.area += e.area;
     s.moment += e.moment;
+    s.second_moment += e.second_moment;
   }
   boundary_start_.assign(nodes() + 1, 0);
   for (const auto& [key, s] : sum) {
-    boundary_.push_back({key.first, key.second, s.area, s.moment});
+    boundary_.push_back({key.first, key.second, s.area, s.moment, s.second_moment});
     ++boundary_start_[key.first + 1];
   }
   std::partial_sum(boundary_start_.begin(), boundary_start_.end(), boundary_start_.begin());
@@ -360,9 +361,13 @@ void DualMesh<2>::build_duals() {
           turning[f] += faces_[f].a == p ? 1 : -1;
           if (edge_side[k] >= 0) {
             const int patch = sides * b + edge_side[k];
-            // each half edge is straight: its moment about its node is (centroid - node) area^T
+            // each half edge is straight: its moment about its node is (centroid - node) area^T,
+            // its second moment |area| e e^T / 3 with e from the node to the edge midpoint
             const Eigen::Vector2d out_p = right_normal(xp, m), out_next = right_normal(m, xnext);
-            half_edges.push_back({f, {p, patch, out_p, 0.5 * (m - xp) * out_p.transpose()}, {next, patch, out_next, 0.5 * (m - xnext) * out_next.transpose()}});
+            half_edges.push_back({f,
+                                  {p, patch, out_p, 0.5 * (m - xp) * out_p.transpose(), out_p.norm() / 3 * (m - xp) * (m - xp).transpose()},
+                                  {next, patch, out_next, 0.5 * (m - xnext) * out_next.transpose(),
+                                   out_next.norm() / 3 * (m - xnext) * (m - xnext).transpose()}});
           }
         }
       }
@@ -497,7 +502,8 @@ void DualMesh<3>::build_duals() {
                   const Eigen::Vector3d area = sign * loop_area(x0, x1, centroid, x3);
                   const std::size_t n = corner[(s << d) | (t1 << d1) | (t2 << d2)];
                   side.key[static_cast<std::size_t>(2 * t1 + t2)] = n;
-                  side.quarters[static_cast<std::size_t>(2 * t1 + t2)] = {n, patch, area, sign * loop_moment(x0, x1, centroid, x3)};
+                  side.quarters[static_cast<std::size_t>(2 * t1 + t2)] = {n, patch, area, sign * loop_moment(x0, x1, centroid, x3),
+                                                                          loop_second_moment(x0, x1, centroid, x3)};
                 }
               std::sort(side.key.begin(), side.key.end());
               ++side_count[side.key];

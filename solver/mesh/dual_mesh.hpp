@@ -85,12 +85,14 @@ class DualMesh {
   // is v(node) . area + sum_i grad(v_i) . moment.col(i). It is O(h) times the area where the area
   // lies on one side of the node (a box's edges and corners, stretched sides); on a curved side
   // the pieces' normals differ, and it is not (centroid - node) area^T: that misses O(h^2 kappa)
-  // of the area (known defect 4, docs/flow-solver.md).
+  // of the area (known defect 4, docs/flow-solver.md). second_moment: the integral of
+  // (x - point(node)) (x - point(node))^T |dS| (an outlet's quadratic face flux).
   struct BoundaryFace {
     std::size_t node;
     int patch;
     Vector area;
     Matrix moment;
+    Matrix second_moment = Matrix::Zero();
   };
   // An edge neighbour of a node, with the edge vector to it.
   struct Neighbour {

@@ -94,6 +94,7 @@ void DualMesh<D>::place(const std::vector<RigidTransform>& placement) {
     const Matrix& q = rot[block_of(boundary_[e].node)];
     boundary_[e].area = q * ref.boundary[e].area;
     boundary_[e].moment = q * ref.boundary[e].moment * q.transpose();
+    boundary_[e].second_moment = q * ref.boundary[e].second_moment * q.transpose();
   }
   for (auto& [n, stencil] : wall_stencils_) {
     const Stencil& r = ref.wall_stencils.at(n);
