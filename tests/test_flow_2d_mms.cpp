@@ -37,7 +37,12 @@ struct Marching {
   bool time_consistent_smoothing = true;
   double local_number = 0;  // FlowOptions::local_viscous_number
   bool near_wall_closed = false;
-  bool quadratic_fluxes = false;  // FlowOptions::quadratic_face_fluxes
+  // FlowOptions::quadratic_face_fluxes, on by default in the solver since 2026-12-22; off here,
+  // the scheme these tests' bounds were set on. With it the skewed grid's 17 -> 33 pair (the
+  // first test below) gives pressure max 1.74 (0.0233 on 33 x 33, against 0.014 without), while
+  // 33 -> 65 gives 1.89 with it and 0.94 without ([mms_skewed]): larger constants near the
+  // corners (the one-sided gradients' gradients), second order beyond.
+  bool quadratic_fluxes = false;
   // Start from the exact solution rather than from rest (the same steady state: test "... from
   // rest or from the exact solution ..."); march until |dv/dt| < tolerance or max_steps.
   bool from_exact = false;

@@ -95,7 +95,9 @@ struct Marching {
   // steady state has to decay, and that state is the same (2D CI test "... from rest or from the
   // exact solution ..."; 33^3 at N = 2: the same errors to six digits, 263 steps instead of 314).
   bool from_exact = false;
-  bool quadratic_fluxes = false;  // FlowOptions::quadratic_face_fluxes
+  // FlowOptions::quadratic_face_fluxes (the solver's default since 2026-12-22); off here, the
+  // scheme these tests' bounds were set on ([mms3d_quadratic] runs the pair with it).
+  bool quadratic_fluxes = false;
 };
 
 // The errors of the flow's velocity and pressure (this less its volume mean) at every node
