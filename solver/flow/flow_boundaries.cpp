@@ -73,11 +73,7 @@ void IncompressibleFlow<D>::find_near_wall_weights() {
   if (!opt_.near_wall_curvature || (closed_ && (!opt_.near_wall_closed || !overset_.receptors.empty()))) return;
   closed_near_wall_ = closed_;
   auto outlet = [&](std::size_t k) { return velocity_patch_[k] < 0 && slip_normal_[k].isZero() && mesh_.on_boundary(k); };
-  std::vector<char> inner(mesh_.nodes(), 0);  // a boundary node with a face to an inside node
-  for (std::size_t f : local_faces_) {
-    const auto& face = mesh_.faces()[f];
-    if (mesh_.on_boundary(face.a) != mesh_.on_boundary(face.b)) inner[face.a] = inner[face.b] = 1;
-  }
+  const std::vector<char> inner = boundary_nodes_with_inner_faces();
   std::vector<std::size_t> slot(mesh_.nodes(), SparseMatrix::npos);
   for (std::size_t f : local_faces_) {
     const auto& face = mesh_.faces()[f];
@@ -98,6 +94,18 @@ void IncompressibleFlow<D>::find_near_wall_weights() {
         add_weight(row.weights, m, Vector(w.dot(d) * s + (cut ? Vector::Zero() : Vector(out * (face.moment.transpose() * w)))));
     }
   }
+}
+
+// Per node: 1 where a boundary node has a local face to an inside node (an inner face). A box's
+// edges and corners have none: only faces cut by the boundary.
+template <int D>
+std::vector<char> IncompressibleFlow<D>::boundary_nodes_with_inner_faces() const {
+  std::vector<char> inner(mesh_.nodes(), 0);
+  for (std::size_t f : local_faces_) {
+    const auto& face = mesh_.faces()[f];
+    if (mesh_.on_boundary(face.a) != mesh_.on_boundary(face.b)) inner[face.a] = inner[face.b] = 1;
+  }
+  return inner;
 }
 
 // avg(v) at a face misses v at its edge's midpoint by -d . (grad grad v) d / 8 (d = x_b - x_a).
@@ -268,6 +276,7 @@ void IncompressibleFlow<D>::update_boundary_fluxes(std::size_t first, std::size_
   template void IncompressibleFlow<D>::apply_velocity_conditions(std::size_t, std::size_t, double);          \
   template IncompressibleFlow<D>::Vector IncompressibleFlow<D>::boundary_gradient(std::size_t, std::size_t) const; \
   template IncompressibleFlow<D>::Vector IncompressibleFlow<D>::wall_gradient(const std::vector<double>&, std::size_t) const; \
+  template std::vector<char> IncompressibleFlow<D>::boundary_nodes_with_inner_faces() const;                         \
   template void IncompressibleFlow<D>::find_near_wall_weights();                                                   \
   template void IncompressibleFlow<D>::update_near_wall_correction(const Components&);                             \
   template double IncompressibleFlow<D>::near_wall_pressure_outflow(const std::vector<double>&) const;             \

@@ -70,11 +70,7 @@ void IncompressibleFlow<D>::update_quadratic_fluxes() {
   // Only where the node has an inner face (to an inside node), whose quadratic part it balances:
   // an outlet's edges and corners have cut faces only, which keep their linear part.
   const auto& boundary = mesh_.boundary_faces();
-  std::vector<char> inner(n, 0);
-  for (std::size_t f : local_faces_) {
-    const auto& face = mesh_.faces()[f];
-    if (mesh_.on_boundary(face.a) != mesh_.on_boundary(face.b)) inner[face.a] = inner[face.b] = 1;
-  }
+  const std::vector<char> inner = boundary_nodes_with_inner_faces();
   quadratic_flux_b_.assign(boundary.size(), 0.0);
   for (std::size_t e = 0; e < boundary.size(); ++e) {
     const auto& b = boundary[e];
