@@ -34,6 +34,7 @@ void add_weight(std::vector<std::pair<std::size_t, Vector>>& weights, std::size_
 // is given), and its zero-gradient velocity carries the flux out as it comes.
 template <int D>
 void IncompressibleFlow<D>::find_cut_faces() {
+  has_inner_face_ = boundary_nodes_with_inner_faces();
   auto outlet = [&](std::size_t k) { return velocity_patch_[k] < 0 && slip_normal_[k].isZero(); };
   for (std::size_t i = 0; i < local_faces_.size(); ++i) {
     const auto& face = mesh_.faces()[local_faces_[i]];
@@ -73,7 +74,7 @@ void IncompressibleFlow<D>::find_near_wall_weights() {
   if (!opt_.near_wall_curvature || (closed_ && (!opt_.near_wall_closed || !overset_.receptors.empty()))) return;
   closed_near_wall_ = closed_;
   auto outlet = [&](std::size_t k) { return velocity_patch_[k] < 0 && slip_normal_[k].isZero() && mesh_.on_boundary(k); };
-  const std::vector<char> inner = boundary_nodes_with_inner_faces();
+  const std::vector<char>& inner = has_inner_face_;
   std::vector<std::size_t> slot(mesh_.nodes(), SparseMatrix::npos);
   for (std::size_t f : local_faces_) {
     const auto& face = mesh_.faces()[f];

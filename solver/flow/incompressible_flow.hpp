@@ -327,6 +327,7 @@ class IncompressibleFlow {
   std::vector<NearWall> near_wall_;
   void find_near_wall_weights();
   std::vector<char> boundary_nodes_with_inner_faces() const;  // per node: a boundary node with a face to an inside node
+  std::vector<char> has_inner_face_;                          // the same, made with the cut faces (find_cut_faces)
   std::vector<std::size_t> wall_start_;  // near_wall_[i]'s pressure terms: wall_terms_[wall_start_[i], wall_start_[i + 1])
   double near_wall_pressure_outflow(const std::vector<double>& p) const;  // all ranks' rows, with pressure p
   bool closed_near_wall_ = false;        // near-wall rows in a closed domain (spread_near_wall_pressure)

@@ -70,12 +70,11 @@ void IncompressibleFlow<D>::update_quadratic_fluxes() {
   // Only where the node has an inner face (to an inside node), whose quadratic part it balances:
   // an outlet's edges and corners have cut faces only, which keep their linear part.
   const auto& boundary = mesh_.boundary_faces();
-  const std::vector<char> inner = boundary_nodes_with_inner_faces();
   quadratic_flux_b_.assign(boundary.size(), 0.0);
   for (std::size_t e = 0; e < boundary.size(); ++e) {
     const auto& b = boundary[e];
     const BoundaryKind kind = patches_[static_cast<std::size_t>(b.patch)].kind;
-    if (kind == BoundaryKind::Wall || kind == BoundaryKind::Slip || boundary_face_given(b) || !part_->owns(b.node) || !inner[b.node]) continue;
+    if (kind == BoundaryKind::Wall || kind == BoundaryKind::Slip || boundary_face_given(b) || !part_->owns(b.node) || !has_inner_face_[b.node]) continue;
     const Vector normal = b.area.normalized();
     Hessian<D> h_normal = Hessian<D>::Zero();
     for (std::size_t c = 0; c < D; ++c) h_normal += normal[static_cast<int>(c)] * hessian_at(c, b.node);
