@@ -46,6 +46,7 @@ target_sources(towtank_solver PRIVATE
   flow/incompressible_flow.cpp
   flow/flow_boundaries.cpp
   flow/quadratic_face_fluxes.cpp
+  flow/edge_rows.cpp
   flow/flow_overset.cpp
   flow/flow_motion.cpp
   flow/flow_checkpoint.cpp

@@ -38,10 +38,7 @@ struct Marching {
   double local_number = 0;  // FlowOptions::local_viscous_number
   bool near_wall_closed = false;
   // FlowOptions::quadratic_face_fluxes, on by default in the solver since 2026-12-22; off here,
-  // the scheme these tests' bounds were set on. With it the skewed grid's 17 -> 33 pair (the
-  // first test below) gives pressure max 1.74 (0.0233 on 33 x 33, against 0.014 without), while
-  // 33 -> 65 gives 1.89 with it and 0.94 without ([mms_skewed]): larger constants near the
-  // corners (the one-sided gradients' gradients), second order beyond.
+  // the scheme most of these tests' bounds were set on. The skewed grid's test below runs both.
   bool quadratic_fluxes = false;
   // Start from the exact solution rather than from rest (the same steady state: test "... from
   // rest or from the exact solution ..."); march until |dv/dt| < tolerance or max_steps.
@@ -120,20 +117,24 @@ TEST_CASE("a manufactured solution converges at second order in pressure, 1.8 in
 TEST_CASE("a manufactured solution on a skewed and stretched grid with curved sides converges at second order", "[flow2d][mms]") {
   // The issue's targets on the tests' skewed grid (sheared by 0.3, stretched 4:1 in y, its sides
   // curved), 17 -> 33: with the near-wall correction (the square is closed) and local pseudo-time
-  // steps (nu dt_k / h_k^2 <= 4, dt <= 1). Measured 2026-12-21: velocity max 1.96, L2 1.97;
-  // pressure max 2.24, L2 2.09; steady after 34 / 159 steps.
-  const Marching how{.dt = 1, .local_number = 4, .near_wall_closed = true};
+  // steps (nu dt_k / h_k^2 <= 4, dt <= 1), with the solver's default scheme (the quadratic face
+  // fluxes and the corner rows' quadratic parts, edge_rows.cpp) and without (the scheme of overset
+  // grids). Measured 2026-12-22: with them velocity max 2.23, L2 2.33; pressure max 2.29, L2 2.43;
+  // 0.0163 on 33 x 33 (with the quadratic fluxes but the corners' near-wall rows: 1.74, 0.0233);
+  // without them (2026-12-21) 1.96, 1.97; 2.24, 2.09; 0.014.
+  const bool quadratic = GENERATE(true, false);
+  const Marching how{.dt = 1, .local_number = 4, .near_wall_closed = true, .quadratic_fluxes = quadratic};
   const Errors coarse = manufactured_errors(skewed_block(17, 17), 0.1, how), fine = manufactured_errors(skewed_block(33, 33), 0.1, how);
   const double order_u_max = std::log2(coarse.u_max / fine.u_max), order_u_l2 = std::log2(coarse.u_l2 / fine.u_l2);
   const double order_p_max = std::log2(coarse.p_max / fine.p_max), order_p_l2 = std::log2(coarse.p_l2 / fine.p_l2);
-  INFO("observed orders 17 -> 33: velocity max " << order_u_max << ", L2 " << order_u_l2 << "; pressure max " << order_p_max << ", L2 "
-                                                 << order_p_l2 << "; steps " << coarse.steps << ", " << fine.steps);
+  INFO("quadratic face fluxes " << quadratic << "; observed orders 17 -> 33: velocity max " << order_u_max << ", L2 " << order_u_l2
+                                << "; pressure max " << order_p_max << ", L2 " << order_p_l2 << "; steps " << coarse.steps << ", " << fine.steps);
   CHECK(order_u_max >= 1.9);
   CHECK(order_u_l2 >= 1.9);
   CHECK(order_p_max >= 1.8);
   CHECK(order_p_l2 >= 1.8);
   CHECK(fine.u_max < 0.004);
-  CHECK(fine.p_max < 0.015);
+  CHECK(fine.p_max < (quadratic ? 0.018 : 0.015));
 }
 
 TEST_CASE("with quadratic face fluxes the pressure converges at second order by the corners of cells that are not square", "[flow2d][mms]") {

@@ -95,9 +95,9 @@ struct Marching {
   // steady state has to decay, and that state is the same (2D CI test "... from rest or from the
   // exact solution ..."; 33^3 at N = 2: the same errors to six digits, 263 steps instead of 314).
   bool from_exact = false;
-  // FlowOptions::quadratic_face_fluxes (the solver's default since 2026-12-22); off here, the
-  // scheme these tests' bounds were set on ([mms3d_quadratic] runs the pair with it).
-  bool quadratic_fluxes = false;
+  // FlowOptions::quadratic_face_fluxes, with the edge rows' quadratic parts (edge_rows.cpp): the
+  // solver's default since 2026-12-22 (off on overset grids; [mms3d_linear] runs that scheme).
+  bool quadratic_fluxes = true;
 };
 
 // The errors of the flow's velocity and pressure (this less its volume mean) at every node
@@ -215,36 +215,38 @@ TEST_CASE("a uniform stream through a warped 3D grid stays uniform", "[flow3d]")
 
 TEST_CASE("a 3D manufactured solution on a warped cube converges at second order", "[flow3d][mms]") {
   // The fast version, 9^3 -> 17^3 (2 s), with the near-wall correction (FlowOptions::
-  // near_wall_closed: the cube is a closed domain). Measured (2026-12-21, with the boundary
-  // faces' full first moments and the inner faces' moments in the near-wall rows, nu dt / h_min^2
-  // <= 8): velocity L2 2.17, max 2.03; pressure L2 2.67, max 1.99, with the largest errors on 17^3
-  // 0.0063 (velocity) and 0.093 (pressure, on an edge next to a corner); at <= 16 2.17, 2.03,
-  // 2.70, 2.02 and 0.0063, 0.091. Before (2026-12-18): 2.18, 2.42, 2.56, 1.50
-  // and 0.0062, 0.173 (on an edge, known defect 4); before the cut faces' first moments
-  // (2026-12-15): 0.021 and 0.67 on 17^3. The bounds and the errors guard what is achieved.
-  // scripts/validate.sh mms3d runs the 17^3 -> 33^3 pair.
+  // near_wall_closed: the cube is a closed domain) and the solver's default scheme (the quadratic
+  // face fluxes and the edge rows' quadratic parts, edge_rows.cpp). Measured 2026-12-22: velocity
+  // max 2.76, L2 2.69; pressure max 2.47, L2 2.73, with the largest errors on 17^3 0.0040
+  // (velocity) and 0.0589 (pressure, at the corner (0, 16, 0)). Without the edge rows' parts
+  // (2026-12-21, the linear fluxes): 2.03, 2.17; 1.99, 2.67 and 0.0063, 0.093 (on an edge next
+  // to a corner); before 2026-12-18: 2.42, 2.18; 1.50, 2.56 and 0.0062, 0.173 (on an edge, known
+  // defect 4). The bounds and the errors guard what is achieved. scripts/validate.sh mms3d runs
+  // the 17^3 -> 33^3 pair.
   const Orders o = manufactured_orders(9, 17);
   CHECK(o.v_l2 >= 1.9);
   CHECK(o.p_l2 >= 1.8);
   CHECK(o.v_max >= 1.9);
   CHECK(o.p_max >= 1.8);
-  CHECK(o.fine.v_max < 0.007);
-  CHECK(o.fine.p_max < 0.1);
+  CHECK(o.fine.v_max < 0.0045);
+  CHECK(o.fine.p_max < 0.065);
 }
 
 TEST_CASE("local pseudo-time steps reach the 3D manufactured solution in fewer steps", "[flow3d][mms]") {
   // FlowOptions::local_viscous_number = 4 with dt <= 1 against one step everywhere (nu dt / h_min^2
-  // = 8). Measured 2026-12-21: 17^3 steady after 30 steps instead of 76; orders 9^3 -> 17^3 velocity
-  // max 1.98, pressure max 1.89; on 17^3 the velocity errors within 0.2 %, the pressure max
-  // 0.0916 against 0.0930 (the Rhie-Chow smoothing's D = V / a_P depends on the step). 33^3: 199
-  // steps instead of 390, 41^3: 143 instead of about 650.
+  // = 8). Measured 2026-12-22: 17^3 steady after 30 steps instead of 73; orders 9^3 -> 17^3
+  // velocity max 2.74, pressure max 2.26; on 17^3 the velocity max 0.003926 against 0.004009
+  // (2.1 %; the Rhie-Chow smoothing's D = V / a_P depends on the step, and the quadratic face
+  // fluxes take their gradients from it), the pressure max within 3 %. With the linear fluxes
+  // (2026-12-21): 30 steps instead of 76, the velocity errors within 0.2 %. 33^3: 199 steps
+  // instead of 390, 41^3: 143 instead of about 650.
   const Orders global = manufactured_orders(9, 17), local = manufactured_orders(9, 17, {.stepping = PseudoTime::Local});
   CHECK(local.fine.steps < 0.6 * global.fine.steps);
   CHECK(local.v_l2 >= 1.9);
   CHECK(local.v_max >= 1.9);
   CHECK(local.p_l2 >= 1.8);
   CHECK(local.p_max >= 1.8);
-  CHECK(local.fine.v_max == Approx(global.fine.v_max).epsilon(0.01));
+  CHECK(local.fine.v_max == Approx(global.fine.v_max).epsilon(0.03));
   CHECK(local.fine.v_l2 == Approx(global.fine.v_l2).epsilon(0.01));
   CHECK(local.fine.p_max == Approx(global.fine.p_max).epsilon(0.03));
 }
@@ -260,26 +262,24 @@ TEST_CASE("re-evaluating the non-orthogonal diffusion before the correctors leav
 }
 
 TEST_CASE("a 3D manufactured solution, 17^3 -> 33^3", "[.][mms3d]") {
-  // The issue's targets, with the near-wall correction (near_wall_closed) and local pseudo-time
-  // steps (3 min; 33^3 steady after 199 steps). Measured 2026-12-21: velocity L2 2.01, max 1.897;
-  // pressure L2 2.34, max 1.78 (errors 0.0916 -> 0.0267), so both max checks fail by a little.
-  // With one step everywhere (nu dt / h_min^2 <= 8, 390 steps on 33^3): 2.01, 1.896, 2.36, 1.79.
-  // The largest pressure error of 33^3 and 41^3 is on the edge i = n-1, j = 0, two nodes from the
-  // corner; there e / h^2 is 20.4, 24.8, 27.5, 29.4 on 17, 25, 33 and 41^3, which 35.4 - 240 h
-  // fits to 2.5 %: second order with a large h^3 term, so the pair orders there (1.51, 1.64,
-  // 1.70) still rise (docs/flow-solver.md, "3D"). Before the boundary faces' full first moments
-  // (2026-12-18): velocity max 2.06, pressure L2 2.20, max 1.17 (0.173 -> 0.077 on an edge: known
-  // defect 4).
+  // The issue's targets, with the near-wall correction (near_wall_closed), local pseudo-time steps
+  // and the default scheme (3 min; 33^3 steady after 206 steps). Measured 2026-12-22: velocity max
+  // 2.51, L2 2.12; pressure max 1.96 (0.0581 -> 0.0149, at (1, 0, n-1) on 33^3), L2 2.63: every
+  // target met. Before the edge rows' quadratic parts the pressure max was 1.78 (0.0913 ->
+  // 0.0265), on the edges: the edge rows' truncation, O(h^2) of their volume, is a line source
+  // that the sides' velocity data leave no room for, answered by h^2 log(1/h) (edge_rows.cpp;
+  // docs/flow-solver.md, known defect 9); [mms3d_linear] below.
   check_issue_targets(17, 33, {.stepping = PseudoTime::Local});
 }
 
-TEST_CASE("a 3D manufactured solution with quadratic face fluxes, 17^3 -> 33^3", "[.][mms3d_quadratic]") {
-  // FlowOptions::quadratic_face_fluxes, which removes the 2D grids' corner error (known defect 9),
-  // leaves the 3D pressure max where it was. Measured 2026-12-22 (3 min): velocity max 2.50, L2
-  // 2.14; pressure L2 2.56, max 1.78 (0.0913 -> 0.0265, at (1, 0, n - 1), an edge node next to a
-  // corner); the pressure max check fails. With the cut faces' quadratic terms as well (a probe):
-  // 1.79 (0.0946 -> 0.0273), the same place.
-  check_issue_targets(17, 33, {.stepping = PseudoTime::Local, .quadratic_fluxes = true});
+TEST_CASE("a 3D manufactured solution with the linear face fluxes, 17^3 -> 33^3", "[.][mms3d_linear]") {
+  // The scheme of overset grids (FlowOptions::quadratic_face_fluxes false, the near-wall rows at
+  // the edges). Measured 2026-12-21: velocity L2 2.01, max 1.897; pressure L2 2.34, max 1.78
+  // (0.0916 -> 0.0267), so both max checks fail by a little. With one step everywhere (nu dt /
+  // h_min^2 <= 8, 390 steps on 33^3): 2.01, 1.896, 2.36, 1.79. The largest pressure error of 33^3
+  // and 41^3 is on the edge i = n-1, j = 0, two nodes from the corner; there e / h^2 is 20.4,
+  // 24.8, 27.5, 29.4 on 17, 25, 33 and 41^3 (h^2 log(1/h), as above).
+  check_issue_targets(17, 33, {.stepping = PseudoTime::Local, .quadratic_fluxes = false});
 }
 
 TEST_CASE("a 3D manufactured solution, 21^3 -> 41^3", "[.][mms3d_fine]") {

@@ -50,7 +50,15 @@ void IncompressibleFlow<D>::find_cut_faces() {
                       cut.weights.end());
     cut_faces_.push_back(std::move(cut));
   }
+  find_edge_rows();
   find_near_wall_weights();
+}
+
+// Near-wall rows: where the option is on, in a domain with an outlet or far field, or in a closed
+// one with FlowOptions::near_wall_closed; not on closed overset grids (balance_closed_overset).
+template <int D>
+bool IncompressibleFlow<D>::near_wall_rows_on() const {
+  return opt_.near_wall_curvature && (!closed_ || (opt_.near_wall_closed && overset_.receptors.empty()));
 }
 
 // The weights s_m of the near-wall correction of each owned boundary node with a velocity
@@ -60,7 +68,8 @@ void IncompressibleFlow<D>::find_cut_faces() {
 // plus the face's linear part, sum_c G_a,c . M_out.col(c) with its first moment M_out.
 // A node with no inner face (a box's edge or corner) takes it over its cut faces instead: none of
 // its faces has an opposite, and the wall face opposite each is exact (a wall node's cut faces
-// come in opposite pairs whose misses cancel, as inside). The correction is a row's, not a face's,
+// come in opposite pairs whose misses cancel, as inside). With the quadratic face fluxes on, such
+// a node's row takes those instead (find_edge_rows). The correction is a row's, not a face's,
 // so the continuity rows no longer sum to the boundary's flux. An outlet carries the difference;
 // a closed domain (FlowOptions::near_wall_closed) spreads it by volume with the boundary's
 // remainder (spread_near_wall_pressure; left on the level node it was a point source: the
@@ -71,7 +80,7 @@ template <int D>
 void IncompressibleFlow<D>::find_near_wall_weights() {
   near_wall_.clear();
   closed_near_wall_ = false;
-  if (!opt_.near_wall_curvature || (closed_ && (!opt_.near_wall_closed || !overset_.receptors.empty()))) return;
+  if (!near_wall_rows_on()) return;
   closed_near_wall_ = closed_;
   auto outlet = [&](std::size_t k) { return velocity_patch_[k] < 0 && slip_normal_[k].isZero() && mesh_.on_boundary(k); };
   const std::vector<char>& inner = has_inner_face_;
@@ -82,7 +91,7 @@ void IncompressibleFlow<D>::find_near_wall_weights() {
     if ((!mesh_.on_boundary(face.a) && !mesh_.on_boundary(face.b)) || outlet(face.a) || outlet(face.b)) continue;
     for (int side = 0; side < 2; ++side) {
       const std::size_t wall = side == 0 ? face.a : face.b, other = side == 0 ? face.b : face.a;
-      if (!mesh_.on_boundary(wall) || velocity_patch_[wall] < 0 || !part_->owns(wall) || (cut && inner[wall])) continue;
+      if (!mesh_.on_boundary(wall) || velocity_patch_[wall] < 0 || !part_->owns(wall) || (cut && inner[wall]) || edge_row_[wall]) continue;
       if (slot[wall] == SparseMatrix::npos) slot[wall] = near_wall_.size(), near_wall_.push_back({wall, {}});
       NearWall& row = near_wall_[slot[wall]];
       const Vector d = mesh_.point(other) - mesh_.point(wall), s = 0.25 * (side == 0 ? face.area : Vector(-face.area));
@@ -278,6 +287,7 @@ void IncompressibleFlow<D>::update_boundary_fluxes(std::size_t first, std::size_
   template IncompressibleFlow<D>::Vector IncompressibleFlow<D>::boundary_gradient(std::size_t, std::size_t) const; \
   template IncompressibleFlow<D>::Vector IncompressibleFlow<D>::wall_gradient(const std::vector<double>&, std::size_t) const; \
   template std::vector<char> IncompressibleFlow<D>::boundary_nodes_with_inner_faces() const;                         \
+  template bool IncompressibleFlow<D>::near_wall_rows_on() const;                                                 \
   template void IncompressibleFlow<D>::find_near_wall_weights();                                                   \
   template void IncompressibleFlow<D>::update_near_wall_correction(const Components&);                             \
   template double IncompressibleFlow<D>::near_wall_pressure_outflow(const std::vector<double>&) const;             \

@@ -269,6 +269,8 @@ class IncompressibleFlow {
   void update_near_wall_correction(const Components& h);
   void update_quadratic_fluxes();  // quadratic_flux_ from vel_ (FlowOptions::quadratic_face_fluxes)
   void add_quadratic_fluxes(std::vector<double>& predicted);
+  template <class Gradient, class Hessian>
+  void update_edge_rows_quadratic(const Gradient& gradient_at, const Hessian& hessian_at);
   void interpolate_receptors(Components& f) const;  // owned receptors from their donors, then the halo exchanged
   void set_velocity(std::size_t node, const Vector& w);
   void exchange(Components& fields) const {
@@ -325,7 +327,19 @@ class IncompressibleFlow {
     std::vector<std::pair<std::size_t, Vector>> weights;  // (m, s_m)
   };
   std::vector<NearWall> near_wall_;
+  bool near_wall_rows_on() const;  // FlowOptions::near_wall_curvature where it applies (find_near_wall_weights)
   void find_near_wall_weights();
+  // The rows of a box's edges and corners (boundary nodes with a velocity condition and no inner
+  // face) when the quadratic face fluxes are on: their cut faces and velocity-given boundary faces
+  // take the quadratic part instead of a near-wall row (edge_rows.cpp, known defect 9).
+  struct EdgeFace {
+    std::size_t face;                                  // a local cut face with an edge row at an end
+    std::vector<std::pair<std::size_t, double>> line;  // a one-sided cubic along the grid line (or empty)
+  };
+  std::vector<EdgeFace> edge_faces_;
+  std::vector<char> edge_row_;               // per node: such a row (find_edge_rows)
+  std::vector<double> edge_row_quadratic_;   // per node, its row's quadratic part (update_quadratic_fluxes)
+  void find_edge_rows();
   std::vector<char> boundary_nodes_with_inner_faces() const;  // per node: a boundary node with a face to an inside node
   std::vector<char> has_inner_face_;                          // the same, made with the cut faces (find_cut_faces)
   std::vector<std::size_t> wall_start_;  // near_wall_[i]'s pressure terms: wall_terms_[wall_start_[i], wall_start_[i + 1])

@@ -69,6 +69,7 @@ void IncompressibleFlow<D>::update_quadratic_fluxes() {
   // Velocity-given faces keep theirs out: their rows take the near-wall correction instead.
   // Only where the node has an inner face (to an inside node), whose quadratic part it balances:
   // an outlet's edges and corners have cut faces only, which keep their linear part.
+  update_edge_rows_quadratic(gradient_at, hessian_at);
   const auto& boundary = mesh_.boundary_faces();
   quadratic_flux_b_.assign(boundary.size(), 0.0);
   for (std::size_t e = 0; e < boundary.size(); ++e) {
@@ -79,6 +80,52 @@ void IncompressibleFlow<D>::update_quadratic_fluxes() {
     Hessian<D> h_normal = Hessian<D>::Zero();
     for (std::size_t c = 0; c < D; ++c) h_normal += normal[static_cast<int>(c)] * hessian_at(c, b.node);
     quadratic_flux_b_[e] = 0.5 * (h_normal * b.second_moment).trace();
+  }
+}
+
+// edge_row_quadratic_ of the edge rows (find_edge_rows, edge_rows.cpp): their cut faces'
+// quadratic parts (the cubic along the grid line for v_mid where there is one) and their
+// velocity-given boundary faces' but a wall's, tr(H_n Q_b) / 2 about the node.
+template <int D>
+template <class Gradient, class Hessian>
+void IncompressibleFlow<D>::update_edge_rows_quadratic(const Gradient& gradient_at, const Hessian& hessian_at) {
+  edge_row_quadratic_.assign(mesh_.nodes(), 0.0);
+  for (const EdgeFace& e : edge_faces_) {
+    const auto& face = mesh_.faces()[e.face];
+    const Vector normal = face.area.normalized();
+    // The cubic's weights give v at sum_m l_m x_m, O(h^2) off the midpoint where the line curves
+    // (taken where the nodes are now: the weights hold for rigidly moving blocks).
+    Vector line_point = Vector::Zero();
+    for (const auto& [m, l] : e.line) line_point += l * mesh_.point(m);
+    Eigen::Matrix<double, D, D> h_normal = Eigen::Matrix<double, D, D>::Zero();
+    double flux = 0;
+    for (std::size_t c = 0; c < D; ++c) {
+      const int ci = static_cast<int>(c);
+      const Vector ga = gradient_at(c, face.a), gb = gradient_at(c, face.b);
+      if (e.line.empty()) flux -= face.area[ci] * face.edge.dot(gb - ga) / 8;
+      else {
+        double v_mid = (0.5 * (ga + gb)).dot(face.midpoint - line_point);
+        for (const auto& [m, l] : e.line) v_mid += l * vel_[c][m];
+        flux += face.area[ci] * (v_mid - 0.5 * (vel_[c][face.a] + vel_[c][face.b]));
+      }
+      h_normal += normal[ci] * 0.5 * (hessian_at(c, face.a) + hessian_at(c, face.b));
+    }
+    flux += 0.5 * (h_normal * face.second_moment).trace();
+    if (edge_row_[face.a]) edge_row_quadratic_[face.a] += flux;
+    if (edge_row_[face.b]) edge_row_quadratic_[face.b] -= flux;
+  }
+  const auto& boundary = mesh_.boundary_faces();
+  for (std::size_t k = part_->first(); k < part_->last(); ++k) {
+    if (!edge_row_[k]) continue;
+    for (std::size_t i = mesh_.boundary_start(k); i < mesh_.boundary_start(k + 1); ++i) {
+      const auto& b = boundary[i];
+      const BoundaryKind kind = patches_[static_cast<std::size_t>(b.patch)].kind;
+      if (kind == BoundaryKind::Wall || kind == BoundaryKind::Slip) continue;
+      const Vector normal = b.area.normalized();
+      Eigen::Matrix<double, D, D> h_normal = Eigen::Matrix<double, D, D>::Zero();
+      for (std::size_t c = 0; c < D; ++c) h_normal += normal[static_cast<int>(c)] * hessian_at(c, k);
+      edge_row_quadratic_[k] += 0.5 * (h_normal * b.second_moment).trace();
+    }
   }
 }
 
@@ -98,6 +145,7 @@ void IncompressibleFlow<D>::add_quadratic_fluxes(std::vector<double>& predicted)
     if (wall_row[face.a]) near_wall_correction_[face.a] -= quadratic_flux_[f];
     if (wall_row[face.b]) near_wall_correction_[face.b] += quadratic_flux_[f];
   }
+  for (std::size_t k = part_->first(); k < part_->last(); ++k) near_wall_correction_[k] += edge_row_quadratic_[k];
 }
 
 #define TOWTANK_QUADRATIC_MEMBERS(D)                               \
