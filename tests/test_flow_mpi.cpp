@@ -75,7 +75,7 @@ namespace {
 
 // The lid-driven cube on a warped 13^3 grid (the lid jmax moves along x): every field after
 // `steps` steps on the ranks of `comm`, gathered.
-std::vector<double> cube_run(const DualMesh3d& mesh, MPI_Comm comm, int steps, bool quadratic = false) {
+std::vector<double> cube_run(const DualMesh3d& mesh, MPI_Comm comm, int steps, bool quadratic, bool near_wall_closed) {
   std::vector<BoundaryCondition3d> sides(6, BoundaryCondition3d::wall());
   sides[static_cast<std::size_t>(DualMesh3d::patch(0, Side::JMax))] = BoundaryCondition3d::wall(Eigen::Vector3d(1, 0, 0));
   FlowOptions o;
@@ -83,6 +83,7 @@ std::vector<double> cube_run(const DualMesh3d& mesh, MPI_Comm comm, int steps, b
   o.time_step = 0.05;
   o.momentum_tolerance = o.pressure_tolerance = 1e-12;
   o.quadratic_face_fluxes = quadratic;
+  o.near_wall_closed = near_wall_closed;
   IncompressibleFlow3d flow(mesh, sides, o, comm);
   for (int s = 0; s < steps; ++s) flow.step();
   flow.gather_fields();
@@ -94,9 +95,12 @@ std::vector<double> cube_run(const DualMesh3d& mesh, MPI_Comm comm, int steps, b
 
 }  // namespace
 
-// With and without the quadratic face fluxes (their gradients' gradients cross the ranks' halo).
+// With and without the quadratic face fluxes (their gradients' gradients cross the ranks' halo),
+// and with them and the near-wall rows (near_wall_closed), where the edge rows' cubics along the
+// grid lines reach three nodes into the cube (edge_rows.cpp).
 TEST_CASE("two ranks give the one-rank 3D flow after 30 steps to 1e-9", "[.][mpi]") {
-  const bool quadratic = GENERATE(false, true);
+  const int variant = GENERATE(0, 1, 2);
+  const bool quadratic = variant > 0, near_wall_closed = variant == 2;
   const int n = 13;
   StructuredBlock b("cube", n, n, n);
   for (int k = 0; k < n; ++k)
@@ -106,10 +110,11 @@ TEST_CASE("two ranks give the one-rank 3D flow after 30 steps to 1e-9", "[.][mpi
         b.set_point(i, j, k, {s + 0.1 * t + 0.05 * std::sin(M_PI * s) * std::sin(M_PI * r), 0.6 * t * t + 0.4 * t, r + 0.05 * std::sin(M_PI * t)});
       }
   const DualMesh3d mesh(b);
-  const std::vector<double> alone = cube_run(mesh, MPI_COMM_SELF, 30, quadratic), together = cube_run(mesh, MPI_COMM_WORLD, 30, quadratic);
+  const std::vector<double> alone = cube_run(mesh, MPI_COMM_SELF, 30, quadratic, near_wall_closed),
+                            together = cube_run(mesh, MPI_COMM_WORLD, 30, quadratic, near_wall_closed);
   double worst = 0, size = 0;
   for (std::size_t k = 0; k < alone.size(); ++k) worst = std::max(worst, std::abs(together[k] - alone[k])), size = std::max(size, std::abs(alone[k]));
-  INFO("quadratic face fluxes " << quadratic << ": largest difference " << worst << " of values up to " << size);
+  INFO("quadratic face fluxes " << quadratic << ", near-wall rows " << near_wall_closed << ": largest difference " << worst << " of values up to " << size);
   CHECK(size > 0.5);
   CHECK(worst < 1e-9 * size);
 }
