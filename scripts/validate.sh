@@ -22,8 +22,8 @@
 #   scripts/validate.sh sphere        sphere in a uniform stream, Re 100 (3D, steady), on three six-block
 #                                     cube-sphere grids, far field at 10 D, vs Johnson & Patel (1999)
 #   scripts/validate.sh mms3d         the 3D manufactured solution on the warped cube, 17^3 -> 33^3
-#   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (5 minutes, local pseudo-time steps)
-#   scripts/validate.sh mms3d_65      the same, 33^3 -> 65^3 on two MPI ranks (about 45 minutes)
+#   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (about 10 minutes, local pseudo-time steps)
+#   scripts/validate.sh mms3d_65      the same, 33^3 -> 65^3 on two MPI ranks, from the exact solution
 #   scripts/validate.sh mms3d_97      the same, 49^3 -> 97^3 on two MPI ranks, from the exact solution (about an hour)
 #   scripts/validate.sh mms2d         the 2D manufactured solution on the unit square, 33 -> 65 -> 129
 #   scripts/validate.sh mms_squares   ... on the warped and the skewed square, 33 -> 65 (local pseudo-time steps)
@@ -488,7 +488,7 @@ orders_test() {
 mms3d() { orders_test mms3d "[mms3d]"; }
 # ... and 21^3 -> 41^3 (5 minutes; [mms3d_fine]).
 mms3d_fine() { orders_test mms3d_fine "[mms3d_fine]"; }
-# ... and 33^3 -> 65^3 on two ranks ([mms3d_65]; every 25 steps of 65^3 its errors go to output.txt).
+# ... and 33^3 -> 65^3 on two ranks, each grid started from the exact solution ([mms3d_65]; every 25 steps of 65^3 its errors go to output.txt).
 mms3d_65() { LAUNCH="env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2" orders_test mms3d_65 "[mms3d_65]"; }
 # ... and 49^3 -> 97^3 on two ranks, each grid started from the exact solution ([mms3d_97]).
 mms3d_97() { LAUNCH="env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2" orders_test mms3d_97 "[mms3d_97]"; }

@@ -143,7 +143,10 @@ TEST_CASE("with quadratic face fluxes the pressure converges at second order by 
   // (h_x^2 u_xxx + h_y^2 v_yyy) / 6, does not vanish at the corners; a Stokes corner with a
   // divergence there has a pressure ~ log r, and the largest pressure error, next to a corner,
   // converged as h^2 |ln h|. With FlowOptions::quadratic_face_fluxes the truncation is O(h^4).
-  // Each grid marched from the exact solution to |dv/dt| < 1e-8. Measured 2026-12-22: ...
+  // Each grid marched from the exact solution to |dv/dt| < 1e-8. Measured 2026-12-22 (with the
+  // corner rows' quadratic parts, edge_rows.cpp): pressure max 0.0495 -> 0.0151 (order 1.71, at
+  // (0, 1)) without, 0.0309 -> 0.00785 (1.98, at (0, 1)) with; with them pressure L2 2.27,
+  // velocity max 2.01, L2 1.94; 126 and 439 steps. Before the corner rows' parts: 2.04 with.
   Marching how{.dt = 1, .local_number = 2, .near_wall_closed = true, .from_exact = true, .tolerance = 1e-8};
   const Errors coarse = manufactured_errors(rectangle(33, 1.6), 1.0, how), fine = manufactured_errors(rectangle(65, 1.6), 1.0, how);
   how.quadratic_fluxes = true;

@@ -283,27 +283,33 @@ TEST_CASE("a 3D manufactured solution with the linear face fluxes, 17^3 -> 33^3"
 }
 
 TEST_CASE("a 3D manufactured solution, 21^3 -> 41^3", "[.][mms3d_fine]") {
-  // Five minutes with local pseudo-time steps (41^3 steady after 143 steps; with one step
-  // everywhere at nu dt / h_min^2 = 8 about 650 steps and an hour, at 16 it does not settle: known
-  // defect 5). Measured 2026-12-21, grid by grid: velocity max 0.00412 -> 0.00110 (order 1.91),
-  // L2 0.00174 -> 0.000437 (1.99); pressure max 0.0610 -> 0.0183 (1.74, on the edge of the test
-  // above), L2 0.00526 -> 0.00110 (2.25): the pressure max check fails. One step everywhere: 1.91,
-  // 1.99, 1.75, 2.27.
+  // With local pseudo-time steps. Measured 2026-12-22 with the default scheme (11 minutes beside
+  // other runs; 41^3 steady after 363 steps): velocity max 0.00210683 -> 0.000468754 (order 2.17),
+  // L2 0.000796538 -> 0.000196358 (2.02); pressure max 0.0375418 -> 0.00962497 (1.96, at
+  // (1, 0, n-1) both times), L2 2.36: every target met. With the linear fluxes (2026-12-21, 143
+  // steps): 1.91, 1.99; pressure max 0.0610 -> 0.0183 (1.74, on an edge), L2 2.25; with one step
+  // everywhere at nu dt / h_min^2 = 8 about 650 steps and an hour, at 16 it does not settle
+  // (known defect 5).
   check_issue_targets(21, 41, {.stepping = PseudoTime::Local});
 }
 
 TEST_CASE("a 3D manufactured solution, 33^3 -> 65^3", "[.][mms3d_65]") {
   // The next pair after [mms3d], on two ranks (65^3 is 274625 nodes, about 4 s a step):
   //   mpirun -np 2 build/tests/unit_tests "[mms3d_65]"     (scripts/validate.sh mms3d_65)
-  // At N = 4 the 65^3 march grows a pressure mode after step 100 (known defect 5), so N = 2. Its
-  // last decades are slow (|dv/dt| 1.9e-7 -> 1.65e-7 over steps 525 ... 550) while the errors
-  // hardly move (by less than 3e-5 of themselves over those steps), hence the tolerance 1e-7
-  // (about 650 steps, 45 minutes). Measured 2026-12-21 (33^3 steady in 314 steps; 65^3 at step 550):
-  // velocity max 0.00168718 -> 0.00043632 (order 1.95), L2 0.00068029 -> 0.00017262 (1.98);
-  // pressure max 0.027317 -> 0.0081834 (1.74, on the edge at (n-1, 0, n-3) both times), L2
-  // 0.0018027 -> 0.00041269 (2.13): the pressure max check fails. There e / h^2 is 28.0 and 33.5:
-  // the fit of [mms3d] (35.4 - 240 h) predicted 31.7 and an order of 1.82.
-  check_issue_targets(33, 65, {.stepping = PseudoTime::Local, .local_number = 2, .tolerance = 1e-7, .comm = MPI_COMM_WORLD});
+  // At N = 4 the 65^3 march grows a pressure mode after step 100 (known defect 5), so N = 2. Each
+  // grid starts from the exact solution (the same steady state, Marching::from_exact). Measured
+  // 2026-12-22 with the default scheme (20 minutes beside other runs; 33^3 steady after 62 steps,
+  // 65^3 after 195): velocity max 0.00068899 -> 0.000198173 (order **1.80**), L2 0.000303527 ->
+  // 7.90797e-05 (1.94); pressure max 0.0154067 -> 0.00393131 (1.97, at (1, 0, n-1) both times),
+  // L2 0.00118044 -> 0.000247461 (2.25): the velocity max check fails. That error is inside, in w,
+  // near (0.72, 0.47, 0.55) of the cube's parameters on 33^3, 49^3 and 65^3 (0.000689, 0.000337,
+  // 0.000198; a temporary probe): e / h^2 0.705, 0.776, 0.812, which 0.918 - 6.8 h fits (second
+  // order with a large h^3 term of the other sign: the pair orders rise, 1.77 on 33 -> 49, 1.83
+  // on 49 -> 65; by the fit 65 -> 129 would give 1.91). At the node (23, 15, 18) / 32 itself
+  // e_w / h^2 is 0.7055 and 0.8088 on 33^3 and 65^3. With the linear fluxes (2026-12-21, from rest, 65^3 at step 550): velocity
+  // max 0.00168718 -> 0.00043632 (1.95), L2 1.98; pressure max 0.027317 -> 0.0081834 (1.74, on
+  // the edge at (n-1, 0, n-3)), L2 2.13.
+  check_issue_targets(33, 65, {.stepping = PseudoTime::Local, .local_number = 2, .tolerance = 1e-6, .comm = MPI_COMM_WORLD, .from_exact = true});
 }
 
 TEST_CASE("a 3D manufactured solution, 49^3 -> 97^3", "[.][mms3d_97]") {
@@ -311,7 +317,8 @@ TEST_CASE("a 3D manufactured solution, 49^3 -> 97^3", "[.][mms3d_97]") {
   // ranks: mpirun -np 2 build/tests/unit_tests "[mms3d_97]" (scripts/validate.sh mms3d_97; about
   // an hour: 97^3 is 912673 nodes, about 16 s a step). From the exact solution the errors settle
   // long before |dv/dt| is small: 49^3's at |dv/dt| 6e-6 (step 100) are within 1.3e-4 of
-  // themselves at 1e-7 (step 151), hence the tolerance 1e-5. Measured 2026-12-21 (at tolerance
+  // themselves at 1e-7 (step 151), hence the tolerance 1e-5. Not yet run with the default scheme
+  // (the quadratic face fluxes); measured 2026-12-21 with the linear fluxes (at tolerance
   // 1e-7; 97^3 stopped at step 125, |dv/dt| 1.0e-4, its velocity errors then moving by 0.4-0.9 %
   // per 25 steps, less each time): velocity max 0.000767054 -> 0.000195129 (order 1.97), L2
   // 0.000304983 -> 7.60724e-05 (2.00); pressure max 0.0136235 -> 0.0039344 (1.79, on the edge at
