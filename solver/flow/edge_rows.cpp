@@ -22,6 +22,7 @@
 
 namespace towtank {
 
+namespace {
 // The node after `to` on the grid line from `from` through `to`: its edge neighbour most nearly
 // in line (within 60 degrees), or npos.
 template <int D>
@@ -46,6 +47,7 @@ std::array<double, 4> cubic_weights(const std::array<double, 4>& s, double at) {
   }
   return l;
 }
+}  // namespace
 
 template <int D>
 void IncompressibleFlow<D>::find_edge_rows() {
