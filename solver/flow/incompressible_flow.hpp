@@ -269,8 +269,8 @@ class IncompressibleFlow {
   void update_near_wall_correction(const Components& h);
   void update_quadratic_fluxes();  // quadratic_flux_ from vel_ (FlowOptions::quadratic_face_fluxes)
   void add_quadratic_fluxes(std::vector<double>& predicted);
-  template <class Gradient, class Hessian>
-  void update_edge_rows_quadratic(const Gradient& gradient_at, const Hessian& hessian_at);
+  template <class Gradient, class FaceExtent, class BoundaryExtent>
+  void update_edge_rows_quadratic(const Gradient& gradient_at, const FaceExtent& face_extent, const BoundaryExtent& boundary_extent);
   void interpolate_receptors(Components& f) const;  // owned receptors from their donors, then the halo exchanged
   void set_velocity(std::size_t node, const Vector& w);
   void exchange(Components& fields) const {

@@ -48,38 +48,45 @@ void IncompressibleFlow<D>::update_quadratic_fluxes() {
       for (std::size_t s = 0; s < D; ++s) h(static_cast<int>(r), static_cast<int>(s)) = hess[(c * D + r) * D + s][k];
     return Hessian<D>(0.5 * (h + h.transpose()));
   };
+  // tr(H_n Q) / 2 of a face (H_n from its ends' Hessians) and of a boundary face (its node's).
+  auto face_extent = [&](const auto& face) {
+    const Vector normal = face.area.normalized();
+    Hessian<D> h_normal = Hessian<D>::Zero();
+    for (std::size_t c = 0; c < D; ++c) h_normal += normal[static_cast<int>(c)] * 0.5 * (hessian_at(c, face.a) + hessian_at(c, face.b));
+    return 0.5 * (h_normal * face.second_moment).trace();
+  };
+  auto boundary_extent = [&](const auto& b) {
+    const Vector normal = b.area.normalized();
+    Hessian<D> h_normal = Hessian<D>::Zero();
+    for (std::size_t c = 0; c < D; ++c) h_normal += normal[static_cast<int>(c)] * hessian_at(c, b.node);
+    return 0.5 * (h_normal * b.second_moment).trace();
+  };
   quadratic_flux_.assign(mesh_.faces().size(), 0.0);
   for (std::size_t f : local_faces_) {
     const auto& face = mesh_.faces()[f];
     if (mesh_.on_boundary(face.a) && mesh_.on_boundary(face.b)) continue;
-    const Vector normal = face.area.normalized();
-    Hessian<D> h_normal = Hessian<D>::Zero();
-    double flux = 0;
+    double flux = face_extent(face);
     for (std::size_t c = 0; c < D; ++c) {
       const int ci = static_cast<int>(c);
       const Vector ga = gradient_at(c, face.a), gb = gradient_at(c, face.b);
       flux += -face.area[ci] * face.edge.dot(gb - ga) / 8 + (0.5 * (ga + gb)).dot(face.moment.col(ci));
-      h_normal += normal[ci] * 0.5 * (hessian_at(c, face.a) + hessian_at(c, face.b));
     }
-    quadratic_flux_[f] = flux + 0.5 * (h_normal * face.second_moment).trace();
+    quadratic_flux_[f] = flux;
   }
+  update_edge_rows_quadratic(gradient_at, face_extent, boundary_extent);
   // An outlet's boundary face carries out what its inner faces bring in (its momentum convects
   // with both): its flux's quadratic part about the node, tr(H_n Q) / 2 (update_boundary_fluxes).
   // Without it plane Poiseuille flow was not exact at the outlet (u off by 5e-4 on 33 x 9).
   // Velocity-given faces keep theirs out: their rows take the near-wall correction instead.
   // Only where the node has an inner face (to an inside node), whose quadratic part it balances:
   // an outlet's edges and corners have cut faces only, which keep their linear part.
-  update_edge_rows_quadratic(gradient_at, hessian_at);
   const auto& boundary = mesh_.boundary_faces();
   quadratic_flux_b_.assign(boundary.size(), 0.0);
   for (std::size_t e = 0; e < boundary.size(); ++e) {
     const auto& b = boundary[e];
     const BoundaryKind kind = patches_[static_cast<std::size_t>(b.patch)].kind;
     if (kind == BoundaryKind::Wall || kind == BoundaryKind::Slip || boundary_face_given(b) || !part_->owns(b.node) || !has_inner_face_[b.node]) continue;
-    const Vector normal = b.area.normalized();
-    Hessian<D> h_normal = Hessian<D>::Zero();
-    for (std::size_t c = 0; c < D; ++c) h_normal += normal[static_cast<int>(c)] * hessian_at(c, b.node);
-    quadratic_flux_b_[e] = 0.5 * (h_normal * b.second_moment).trace();
+    quadratic_flux_b_[e] = boundary_extent(b);
   }
 }
 
@@ -87,18 +94,16 @@ void IncompressibleFlow<D>::update_quadratic_fluxes() {
 // quadratic parts (the cubic along the grid line for v_mid where there is one) and their
 // velocity-given boundary faces' but a wall's, tr(H_n Q_b) / 2 about the node.
 template <int D>
-template <class Gradient, class Hessian>
-void IncompressibleFlow<D>::update_edge_rows_quadratic(const Gradient& gradient_at, const Hessian& hessian_at) {
+template <class Gradient, class FaceExtent, class BoundaryExtent>
+void IncompressibleFlow<D>::update_edge_rows_quadratic(const Gradient& gradient_at, const FaceExtent& face_extent, const BoundaryExtent& boundary_extent) {
   edge_row_quadratic_.assign(mesh_.nodes(), 0.0);
   for (const EdgeFace& e : edge_faces_) {
     const auto& face = mesh_.faces()[e.face];
-    const Vector normal = face.area.normalized();
     // The cubic's weights give v at sum_m l_m x_m, O(h^2) off the midpoint where the line curves
     // (taken where the nodes are now: the weights hold for rigidly moving blocks).
     Vector line_point = Vector::Zero();
     for (const auto& [m, l] : e.line) line_point += l * mesh_.point(m);
-    Eigen::Matrix<double, D, D> h_normal = Eigen::Matrix<double, D, D>::Zero();
-    double flux = 0;
+    double flux = face_extent(face);
     for (std::size_t c = 0; c < D; ++c) {
       const int ci = static_cast<int>(c);
       const Vector ga = gradient_at(c, face.a), gb = gradient_at(c, face.b);
@@ -108,9 +113,7 @@ void IncompressibleFlow<D>::update_edge_rows_quadratic(const Gradient& gradient_
         for (const auto& [m, l] : e.line) v_mid += l * vel_[c][m];
         flux += face.area[ci] * (v_mid - 0.5 * (vel_[c][face.a] + vel_[c][face.b]));
       }
-      h_normal += normal[ci] * 0.5 * (hessian_at(c, face.a) + hessian_at(c, face.b));
     }
-    flux += 0.5 * (h_normal * face.second_moment).trace();
     if (edge_row_[face.a]) edge_row_quadratic_[face.a] += flux;
     if (edge_row_[face.b]) edge_row_quadratic_[face.b] -= flux;
   }
@@ -120,11 +123,7 @@ void IncompressibleFlow<D>::update_edge_rows_quadratic(const Gradient& gradient_
     for (std::size_t i = mesh_.boundary_start(k); i < mesh_.boundary_start(k + 1); ++i) {
       const auto& b = boundary[i];
       const BoundaryKind kind = patches_[static_cast<std::size_t>(b.patch)].kind;
-      if (kind == BoundaryKind::Wall || kind == BoundaryKind::Slip) continue;
-      const Vector normal = b.area.normalized();
-      Eigen::Matrix<double, D, D> h_normal = Eigen::Matrix<double, D, D>::Zero();
-      for (std::size_t c = 0; c < D; ++c) h_normal += normal[static_cast<int>(c)] * hessian_at(c, k);
-      edge_row_quadratic_[k] += 0.5 * (h_normal * b.second_moment).trace();
+      if (kind != BoundaryKind::Wall && kind != BoundaryKind::Slip) edge_row_quadratic_[k] += boundary_extent(b);
     }
   }
 }
