@@ -300,37 +300,77 @@ TemporalOrders temporal_orders(const DualMesh2d& mesh, int outer_iterations, boo
 }
 
 TEST_CASE("BDF2 with PISO converges at second order in time on a uniform grid", "[flow2d][mms][time]") {
-  // Measured: 1.80, 1.84 (1.87, 1.88 with corrector_tolerance 1e-7; with the time-consistent
-  // smoothing 1.78, 1.91 and 1.94, 2.03; 1.24, 1.20 with the convecting flux and the upwind
-  // correction lagged at t^n instead of extrapolated to t^(n+1)).
+  // Measured 2026-12-22 (the quadratic face fluxes, the default): 1.78, 1.92 (the finest
+  // difference 3.7e-4; the time-consistent smoothing changes none of these digits). Before them:
+  // 1.80, 1.84 (1.87, 1.88 with corrector_tolerance 1e-7; 1.24, 1.20 with the convecting flux and
+  // the upwind correction lagged at t^n instead of extrapolated to t^(n+1)).
   const auto [first, second, finest] = temporal_orders(DualMesh2d(square(33)), 1);
   CHECK(first > 1.75);
   CHECK(second > 1.75);
 }
 
 TEST_CASE("on a skewed grid two outer iterations are second order in time", "[flow2d][mms][time]") {
-  // The non-orthogonal diffusion re-evaluated in a second predictor solve (nonorthogonal_sweeps 2,
-  // the default) and before every corrector (nonorthogonal_in_correctors, the default), with the
-  // time-consistent pressure smoothing (an option): 2.36, 2.12 with two outer iterations. With the
-  // defaults: 2.33, 1.23 with two (differences 0.0049, 0.00097, 0.00041), 1.27, 1.03 with one
-  // (0.0104, 0.0043, 0.0021). Without re-evaluating before the correctors (until 2026-12-21) the
-  // orders were 2.21, 1.47 and 1.33, 1.18, but the differences larger (0.0053, 0.0012, 0.00042 and
-  // 0.0139, 0.0055, 0.0024): the finest pair is the same, and what it keeps from 2 is the
-  // smoothing's own first-order dependence on dt (D = V / a_P), which the option removes. With one
-  // sweep (the predictor's non-orthogonal diffusion from v^n): 2.03, 1.81 and 1.54, 0.98, the
-  // differences at the finest pair 1.0 and 1.9 times those of two sweeps; known defect 5, docs/flow-solver.md).
+  // Measured 2026-12-22 with the defaults (the quadratic face fluxes, two non-orthogonal sweeps,
+  // the non-orthogonal diffusion before every corrector): 2.09, 2.20 with two outer iterations
+  // (differences 0.0047, 0.0011, 0.00024); with the time-consistent smoothing 2.10, 2.60
+  // (0.00018 at the finest pair); 1.22, 1.34 with one (0.0018 at the finest pair, with the option
+  // too: one iteration's shortfall is the lagged non-orthogonal part, not the smoothing). With the
+  // linear face fluxes (the overset scheme) 2.33, 1.23 with two (0.0049, 0.00097, 0.00041): what
+  // the finest pair kept from 2 there is the smoothing's dependence on dt (D = V / a_P), which the
+  // option removes; the next test follows it to smaller steps. Before the non-orthogonal diffusion
+  // was re-evaluated before the correctors (until 2026-12-21): 2.21, 1.47 and 1.33, 1.18 (linear
+  // fluxes). Known defect 5, docs/flow-solver.md.
   const DualMesh2d mesh(skewed_block(33, 33));
   const auto [first, second, finest] = temporal_orders(mesh, 2, true);
   CHECK(first > 1.95);
   CHECK(second > 1.95);
+  CHECK(finest < 2.0e-4);
   const auto [first_default, second_default, finest_default] = temporal_orders(mesh, 2);
-  CHECK(first_default > 2.0);
-  CHECK(second_default > 1.15);
-  CHECK(finest_default < 4.5e-4);  // the error itself: 4.15e-4 (4.17e-4 before the option)
+  CHECK(first_default > 1.95);
+  CHECK(second_default > 1.95);
+  CHECK(finest_default < 2.6e-4);
   const auto [first_one, second_one, finest_one] = temporal_orders(mesh, 1);
-  CHECK(first_one > 1.2);
-  CHECK(second_one > 0.95);
-  CHECK(finest_one < 2.3e-3);  // 2.09e-3 (2.45e-3 before)
+  CHECK(first_one > 1.15);
+  CHECK(second_one > 1.25);
+  CHECK(finest_one < 2.0e-3);
+}
+
+namespace {
+
+// Largest velocity differences between the runs at dt = 0.04 / 2^i (i = 0 ... 5) on one grid.
+std::vector<double> differences_to_small_steps(const DualMesh2d& mesh, FlowOptions o) {
+  o.reynolds = 10;
+  o.outer_iterations = 2;
+  std::vector<std::vector<Eigen::Vector2d>> v;
+  for (double dt = 0.04; dt > 0.001; dt /= 2) v.push_back(unsteady_run(mesh, dt, 0.48, o));
+  std::vector<double> d;
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) d.push_back(max_difference(v[i], v[i + 1]));
+  UNSCOPED_INFO("differences " << d[0] << ", " << d[1] << ", " << d[2] << ", " << d[3] << ", " << d[4]);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("on a skewed grid only the time-consistent smoothing converges as dt goes to zero", "[flow2d][mms][time]") {
+  // The default Rhie-Chow smoothing's coefficient D = V / a_P tends to dt / c0. The continuity of a
+  // step then holds the divergence of the averaged old node velocities, O(h^2), against a pressure
+  // operator of size D: a pressure of O(h^2 / dt) that the node velocities follow. On one grid the
+  // solution does not settle as dt -> 0. Measured 2026-12-22 on the skewed 33 x 33 grid, dt
+  // 0.04 ... 0.00125: differences 0.0047, 0.0011, 0.00024, 0.00030, 0.00036 (at nodes next to a
+  // wall), on 17 x 17 0.0039, 0.0020, 0.0021, 0.0022, 0.0023: the drift shrinks about as h^2.7 (0.0023 ->
+  // 0.00036), so it stays below the spatial error, but a study in dt on one grid meets it. The
+  // time-consistent smoothing (Choi 1999) puts the old face fluxes in place of the averaged old
+  // velocities: 0.0047, 0.0011, 0.00018, 0.000056, 0.000015 (orders 2.10, 2.60, 1.69, 1.89).
+  // Known defect 5, docs/flow-solver.md.
+  const DualMesh2d mesh(skewed_block(33, 33));
+  FlowOptions consistent;
+  consistent.time_consistent_smoothing = true;
+  const std::vector<double> c = differences_to_small_steps(mesh, consistent);
+  CHECK(std::log2(c[1] / c[4]) / 3 > 1.9);  // 2.06
+  CHECK(c[4] < 2e-5);
+  const std::vector<double> d = differences_to_small_steps(mesh, FlowOptions{});
+  CHECK(d[4] < 4e-4);  // the drift's size (3.6e-4)
+  CHECK(d[4] > d[2]);  // it grows as dt shrinks: when this fails, known defect 5's drift is gone
 }
 
 namespace {
