@@ -47,6 +47,7 @@ target_sources(towtank_solver PRIVATE
   flow/flow_boundaries.cpp
   flow/quadratic_face_fluxes.cpp
   flow/edge_rows.cpp
+  flow/pressure_correction.cpp
   flow/flow_overset.cpp
   flow/flow_motion.cpp
   flow/flow_checkpoint.cpp

@@ -1,7 +1,7 @@
 // The flow solver on overset grids: the connectivity's node roles (set_overset), the receptors'
 // interpolation, and the pressure level of a closed overset domain (docs/flow-solver.md,
 // "Overset grids"). The receptors' rows of the pressure matrix and their velocities in the face
-// fluxes are in incompressible_flow.cpp (build_pressure_pattern, correct_pressure), which takes
+// fluxes are in pressure_correction.cpp (build_pressure_pattern, correct_pressure), which takes
 // the receptors' pressures substituted (pressure_columns, here).
 #include "shared/error.hpp"
 #include "solver/flow/incompressible_flow.hpp"
