@@ -317,8 +317,13 @@ TEST_CASE("a 3D manufactured solution, 49^3 -> 97^3", "[.][mms3d_97]") {
   // ranks: mpirun -np 2 build/tests/unit_tests "[mms3d_97]" (scripts/validate.sh mms3d_97; about
   // an hour: 97^3 is 912673 nodes, about 16 s a step). From the exact solution the errors settle
   // long before |dv/dt| is small: 49^3's at |dv/dt| 6e-6 (step 100) are within 1.3e-4 of
-  // themselves at 1e-7 (step 151), hence the tolerance 1e-5. Not yet run with the default scheme
-  // (the quadratic face fluxes); measured 2026-12-21 with the linear fluxes (at tolerance
+  // themselves at 1e-7 (step 151), hence the tolerance 1e-5. With the default scheme (2026-12-22,
+  // stopped at step 150 of 97^3, |dv/dt| 7.1e-5): 49^3 velocity max 0.000334285, L2 0.000137683,
+  // pressure max 0.00694018, L2 0.00046839; 97^3 8.47867e-05, 3.46891e-05, 0.00176156, 0.000103716.
+  // Pressure max 1.98, L2 2.18 (settled). The velocity errors were still rising, by steps that
+  // shrink as |dv/dt| does (x 0.67 and 0.59 per 25 steps): extrapolated 9.20e-5 and 3.59e-5,
+  // orders max **1.86** (a miss; the fit 0.918 - 6.8 h of [mms3d_65] predicts 9.19e-5) and L2
+  // 1.94. Measured 2026-12-21 with the linear fluxes (at tolerance
   // 1e-7; 97^3 stopped at step 125, |dv/dt| 1.0e-4, its velocity errors then moving by 0.4-0.9 %
   // per 25 steps, less each time): velocity max 0.000767054 -> 0.000195129 (order 1.97), L2
   // 0.000304983 -> 7.60724e-05 (2.00); pressure max 0.0136235 -> 0.0039344 (1.79, on the edge at
