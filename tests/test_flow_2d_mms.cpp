@@ -286,7 +286,10 @@ TEST_CASE("manufactured solution on the skewed square, 33 -> 65", "[.][mms_skewe
 // 0.00295819 / 0.00101512 at (1, 2) (60 steps: 0.00731156 / 0.00294192 / 0.00101755), orders
 // 1.31 and 1.54, an h^2 |ln h| form. With them (2026-12-22, 5 minutes): 0.00627421 / 0.00160531 /
 // 0.000405181 at the corner node (0, 0) (60 steps: 0.00627751 / 0.00160861 / 0.000406605),
-// orders 1.97 and 1.99.
+// orders 1.97 and 1.99. With the corner rows' quadratic parts too (edge_rows.cpp; the default
+// since later on 2026-12-22): 0.00386211 at (0, 0) / 0.000978524 at (n-1, n-2) / 0.000255268 at
+// (n-1, n-2) (60 steps: 0.00386541 / 0.000977623 / 0.000254253), orders 1.98 and 1.94: 38 %
+// smaller, the largest error now by the obtuse corner.
 TEST_CASE("the skewed square's largest pressure error, 65 -> 257", "[.][mms_skewed_corner]") {
   std::vector<double> largest;
   const bool quadratic = std::getenv("TT_LINEAR_FLUXES") == nullptr;
