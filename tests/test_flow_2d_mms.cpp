@@ -289,7 +289,7 @@ TEST_CASE("manufactured solution on the skewed square, 33 -> 65", "[.][mms_skewe
 // orders 1.97 and 1.99. With the corner rows' quadratic parts too (edge_rows.cpp; the default
 // since later on 2026-12-22): 0.00386211 at (0, 0) / 0.000978524 at (n-1, n-2) / 0.000255268 at
 // (n-1, n-2) (60 steps: 0.00386541 / 0.000977623 / 0.000254253), orders 1.98 and 1.94: 38 %
-// smaller, the largest error now by the obtuse corner.
+// smaller, the largest error on the finer two next to the corner opposite (0, 0).
 TEST_CASE("the skewed square's largest pressure error, 65 -> 257", "[.][mms_skewed_corner]") {
   std::vector<double> largest;
   const bool quadratic = std::getenv("TT_LINEAR_FLUXES") == nullptr;
