@@ -231,7 +231,8 @@ TEST_CASE("wall forces: pressure exact for linear fields, viscous for quadratic 
 
 namespace {
 
-// A time-dependent manufactured solution in the closed unit square (walls at rest): the stream
+// A time-dependent manufactured solution in the closed unit square (walls at rest; on another
+// domain, such as the skewed grid's, the same source drives a flow that is not this one): the stream
 // function psi = T(t) sin^2(pi x) sin^2(pi y), T = cos(pi t), whose velocity and its normal
 // derivative vanish on the walls, and p = T(t) cos(pi x) cos(pi y). The source S of Eq. (1) makes
 // it exact: S = T' v0 + T^2 (v0 . grad) v0 + T grad p0 - nu T lap v0.
@@ -357,10 +358,14 @@ TEST_CASE("on a skewed grid only the time-consistent smoothing converges as dt g
   // operator of size D: a pressure of O(h^2 / dt) that the node velocities follow. On one grid the
   // solution does not settle as dt -> 0. Measured 2026-12-22 on the skewed 33 x 33 grid, dt
   // 0.04 ... 0.00125: differences 0.0047, 0.0011, 0.00024, 0.00030, 0.00036 (at nodes next to a
-  // wall), on 17 x 17 0.0039, 0.0020, 0.0021, 0.0022, 0.0023: the drift shrinks about as h^2.7 (0.0023 ->
-  // 0.00036), so it stays below the spatial error, but a study in dt on one grid meets it. The
-  // time-consistent smoothing (Choi 1999) puts the old face fluxes in place of the averaged old
-  // velocities: 0.0047, 0.0011, 0.00018, 0.000056, 0.000015 (orders 2.10, 2.60, 1.69, 1.89).
+  // wall), on 17 x 17 0.0039, 0.0020, 0.0021, 0.0022, 0.0023: the drift shrinks about as h^2.7
+  // (0.0023 -> 0.00036; 0.2 % of the largest velocity at t = 0.48), but a study in dt on one grid
+  // meets it. The time-consistent smoothing (Choi 1999) puts the old face fluxes in place of the
+  // averaged old velocities: 0.0047, 0.0011, 0.00018, 0.000056, 0.000015 (orders 2.10, 2.60,
+  // 1.69, 1.89). On the unit square neither drifts (0.0068 ... 1.3e-5, the same with and
+  // without). The skewed grid is not the unit square, so there the flow is a forced one whose v0
+  // does not vanish on the walls (an impulsive start); from rest it drifts the same (0.0069,
+  // 0.0017, 0.00044, 0.00032, 0.00036; with the option ... 0.000079, 0.000019; a probe, 2026-12-22).
   // Known defect 5, docs/flow-solver.md.
   const DualMesh2d mesh(skewed_block(33, 33));
   FlowOptions consistent;
@@ -463,6 +468,39 @@ TEST_CASE("wall pressure of a closed square, three grids", "[.][wall_pressure]")
       std::printf("quadratic %d, near_wall_closed %d, %d: %d steps: pressure error on the walls %.4e (%s), inside %.4e (%s); velocity %.4e (%s); L2 p %.4e v %.4e\n",
                   quadratic, near_wall_closed, n, e.steps, e.p_wall, e.where.c_str(), e.p_inside, e.where_inside.c_str(), e.v_max, e.where_v.c_str(),
                   std::sqrt(e.p_l2), std::sqrt(e.v_l2));
+      std::fflush(stdout);
+    }
+}
+
+TEST_CASE("PROBE drift", "[.][probe_sp]") {
+  auto run = [](const DualMesh2d& mesh, double dt, FlowOptions o, int start) {
+    const Unsteady m{0.1};
+    o.reynolds = 10;
+    o.outer_iterations = 2;
+    o.time_step = dt;
+    IncompressibleFlow2d flow(mesh, std::vector<BoundaryCondition2d>(4), o);
+    flow.set_source([m](const Eigen::Vector2d& x, double t) { return m.source(x, t); });
+    if (start == 1)
+      for (std::size_t n = 0; n < mesh.nodes(); ++n) {
+        const Eigen::Vector2d v = Unsteady::v0(mesh.point(n));
+        flow.u()[n] = v.x(), flow.v()[n] = v.y();
+      }
+    const long steps = std::lround(0.48 / dt);
+    for (long s = 0; s < steps; ++s) flow.step();
+    std::vector<Eigen::Vector2d> v;
+    for (std::size_t n = 0; n < mesh.nodes(); ++n) v.push_back({flow.u()[n], flow.v()[n]});
+    return v;
+  };
+  const DualMesh2d mesh(skewed_block(33, 33));
+  for (int start : {0})
+    for (bool tc : {false, true}) {
+      FlowOptions o;
+      o.time_consistent_smoothing = tc;
+      std::vector<std::vector<Eigen::Vector2d>> v;
+      for (double dt = 0.04; dt > 0.001; dt /= 2) v.push_back(run(mesh, dt, o, start));
+      std::printf("skewed from %s tc %d:", start ? "v0" : "rest", tc);
+      for (std::size_t i = 0; i + 1 < v.size(); ++i) std::printf(" %.3e", max_difference(v[i], v[i + 1]));
+      std::printf("\n");
       std::fflush(stdout);
     }
 }
