@@ -319,6 +319,9 @@ TEST_CASE("the skewed square's largest pressure error, 65 -> 257", "[.][mms_skew
 // without / with: skewed 0.94 1.31 1.53 / 1.89 1.96 1.98; stretched only 1.70 1.74 1.76 /
 // 1.99 1.95 1.96; 1 x 1.6 cells (nu = 1) 1.71 1.73 1.68 / 2.04 2.01 2.00; square 2.02 1.97
 // 1.97 / 2.02 1.96 1.97.
+// Re-run later that day with the corner rows' quadratic parts (edge_rows.cpp, 10 minutes), with:
+// skewed 2.07 1.98 1.94 (0.0163 ... 0.000254); stretched only 2.07 1.98 1.98; 1 x 1.6 cells 1.98
+// 1.99 1.99; square 2.02 1.96 1.97 (without: the same as above).
 TEST_CASE("which grid feature makes the pressure max converge as h^2 |ln h|", "[.][mms_grid_features]") {
   struct Variant {
     const char* name;
