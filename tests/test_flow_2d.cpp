@@ -471,36 +471,3 @@ TEST_CASE("wall pressure of a closed square, three grids", "[.][wall_pressure]")
       std::fflush(stdout);
     }
 }
-
-TEST_CASE("PROBE drift", "[.][probe_sp]") {
-  auto run = [](const DualMesh2d& mesh, double dt, FlowOptions o, int start) {
-    const Unsteady m{0.1};
-    o.reynolds = 10;
-    o.outer_iterations = 2;
-    o.time_step = dt;
-    IncompressibleFlow2d flow(mesh, std::vector<BoundaryCondition2d>(4), o);
-    flow.set_source([m](const Eigen::Vector2d& x, double t) { return m.source(x, t); });
-    if (start == 1)
-      for (std::size_t n = 0; n < mesh.nodes(); ++n) {
-        const Eigen::Vector2d v = Unsteady::v0(mesh.point(n));
-        flow.u()[n] = v.x(), flow.v()[n] = v.y();
-      }
-    const long steps = std::lround(0.48 / dt);
-    for (long s = 0; s < steps; ++s) flow.step();
-    std::vector<Eigen::Vector2d> v;
-    for (std::size_t n = 0; n < mesh.nodes(); ++n) v.push_back({flow.u()[n], flow.v()[n]});
-    return v;
-  };
-  const DualMesh2d mesh(skewed_block(33, 33));
-  for (int start : {0})
-    for (bool tc : {false, true}) {
-      FlowOptions o;
-      o.time_consistent_smoothing = tc;
-      std::vector<std::vector<Eigen::Vector2d>> v;
-      for (double dt = 0.04; dt > 0.001; dt /= 2) v.push_back(run(mesh, dt, o, start));
-      std::printf("skewed from %s tc %d:", start ? "v0" : "rest", tc);
-      for (std::size_t i = 0; i + 1 < v.size(); ++i) std::printf(" %.3e", max_difference(v[i], v[i + 1]));
-      std::printf("\n");
-      std::fflush(stdout);
-    }
-}
