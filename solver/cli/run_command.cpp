@@ -339,6 +339,9 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
   else
     spdlog::info("grid: {} blocks, {} nodes ({} shared by blocks, {}D); Re = {}, dt = {}, {} steps at most", blocks.size(), mesh.nodes(),
                  mesh.shared_nodes(), D, flow_options(c).reynolds, dt, steps);
+  spdlog::info("Rhie-Chow smoothing: {}", flow_options(c).time_consistent_smoothing
+                                              ? "time-consistent (solver.time_consistent_smoothing: true)"
+                                              : "from the averaged old velocities (solver.time_consistent_smoothing: false)");
   log_patches(mesh, bcs);
   for (const Vector& t : mesh.periods())
     spdlog::info("  periodic: a pair of sides joined with the period ({}, {}{})", t[0], t[1], D == 3 ? ", " + std::to_string(t[D - 1]) : std::string());

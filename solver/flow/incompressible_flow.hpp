@@ -128,8 +128,11 @@ struct FlowOptions {
   // The face flux's pressure smoothing D_f alpha_f [(p_b - p_a) - d . avg(G p)] carries its values
   // of t^n and t^(n-1) through the time derivative of the averaged velocities (Choi 1999): a
   // steady state then hardly depends on the time step, and two outer iterations are second order
-  // in time on skewed grids. Off by default: its smoothing, V / (a_P - V c0 / dt) in effect, is
-  // larger than D = V / a_P, and damps shedding on coarse grids (docs/flow-solver.md, defect 5).
+  // in time on skewed grids; without it a time-accurate run on a skewed grid does not converge as
+  // dt -> 0. Its smoothing, V / (a_P - V c0 / dt) in effect, is larger than D = V / a_P: coarse
+  // grids shed more weakly, fine ones alike (the cylinder at Re 100: 0.04 % on 193 x 257). Off
+  // here; a case file turns it on for time-accurate runs without overset grids (flow_options in
+  // flow_case.cpp; docs/flow-solver.md, known defect 5).
   bool time_consistent_smoothing = false;
   // A boundary node's continuity takes its inner faces' missing velocity curvature along their
   // edges, so that it is second order (update_near_wall_correction; known defect 4).

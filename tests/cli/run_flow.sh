@@ -30,6 +30,7 @@ check "it wrote 20 steps of residual history" test "$(wc -l <"$dir/run1/residual
 check "it wrote the sample" test "$(wc -l <"$dir/run1/samples/centre_u.csv")" = 18
 check "it wrote the VTK series" bash -c "grep -c '<DataSet' '$dir/run1/fields.pvd' | grep -qx 3"
 check "it printed where the time went" says "flow step"
+check "a time-accurate run takes the time-consistent smoothing by default" says "Rhie-Chow smoothing: time-consistent"
 check "it wrote 20 steps of wall forces" test "$(wc -l <"$dir/run1/forces.csv")" = 21
 check "forces.csv has its header" bash -c "head -1 '$dir/run1/forces.csv' | grep -q '^step,time,fx_pressure,fy_pressure,fx_viscous'"
 check "the fluid holds the lid back (fx_viscous < 0)" awk -F, 'END { exit !($5 < 0) }' "$dir/run1/forces.csv"
@@ -153,6 +154,7 @@ check "a periodic channel runs with exit 0" rc 0
 check "it says which sides are periodic, with the period" says "periodic: a pair of sides joined with the period (2, 0)"
 check "it reports imin and imax as joined" says "channel.imin             joined (interface, seam or periodic)"
 check "it reaches a steady state" says "steady: max |dv/dt|"
+check "a steady run keeps the averaged old velocities' smoothing by default" says "Rhie-Chow smoothing: from the averaged old velocities"
 check "the body force gives Poiseuille's peak u = 1 at y = 0.5 (to 1e-3)" awk -F, 'NR == 10 { exit !($2 == 0.5 && $3 > 0.999 && $3 < 1.001) }' "$dir/periodic/samples/profile.csv"
 # Local pseudo-time steps (solver.local_time_step): the same steady profile in fewer steps; only
 # with a steady tolerance.
