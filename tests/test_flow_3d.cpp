@@ -27,7 +27,17 @@ Vector3d warped(double s, double t, double r) {
           0.7 * r + 0.3 * r * r + 0.06 * std::sin(M_PI * s) * std::sin(M_PI * t)};
 }
 
-StructuredBlock block_of(int n, const std::function<Vector3d(double, double, double)>& map) {
+// The same cube with the y-map's warp sin(2 pi s) cos(pi r) at half the frequency, sin(pi s):
+// still skewed, stretched and curved, but its grid lines' curvature keeps one sign in s.
+Vector3d warped_once(double s, double t, double r) {
+  return {s + 0.08 * std::sin(M_PI * s) * std::sin(M_PI * t) + 0.1 * t + 0.05 * r,
+          0.6 * t * t + 0.4 * t + 0.05 * std::sin(M_PI * s) * std::cos(M_PI * r),
+          0.7 * r + 0.3 * r * r + 0.06 * std::sin(M_PI * s) * std::sin(M_PI * t)};
+}
+
+using CubeMap = std::function<Vector3d(double, double, double)>;
+
+StructuredBlock block_of(int n, const CubeMap& map) {
   StructuredBlock b("cube", n, n, n);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
@@ -123,9 +133,9 @@ Errors errors_of(const DualMesh3d& mesh, IncompressibleFlow3d& flow) {
 }
 
 // With the near-wall correction (FlowOptions::near_wall_closed): the cube is a closed domain.
-Errors manufactured_errors(int n, const Marching& how = {}) {
+Errors manufactured_errors(int n, const Marching& how = {}, const CubeMap& map = warped) {
   const double nu = 0.1;
-  const DualMesh3d mesh(block_of(n, warped));
+  const DualMesh3d mesh(block_of(n, map));
   const Manufactured m{nu};
   std::vector<BoundaryCondition3d> sides(6, BoundaryCondition3d::inlet(std::function<Vector3d(const Vector3d&)>(Manufactured::velocity)));
   const double h_min = 0.4 / (n - 1);
@@ -172,8 +182,8 @@ struct Orders {
   Errors fine;
 };
 
-Orders manufactured_orders(int coarse_n, int fine_n, const Marching& how = {}) {
-  const Errors c = manufactured_errors(coarse_n, how), f = manufactured_errors(fine_n, how);
+Orders manufactured_orders(int coarse_n, int fine_n, const Marching& how = {}, const CubeMap& map = warped) {
+  const Errors c = manufactured_errors(coarse_n, how, map), f = manufactured_errors(fine_n, how, map);
   const double r = std::log(double(fine_n - 1) / (coarse_n - 1));
   const Orders o{std::log(c.v_max / f.v_max) / r, std::log(c.v_l2 / f.v_l2) / r, std::log(c.p_max / f.p_max) / r, std::log(c.p_l2 / f.p_l2) / r, f};
   UNSCOPED_INFO("errors " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << c.v_max << " -> " << f.v_max << ", L2 " << c.v_l2 << " -> "
@@ -183,8 +193,8 @@ Orders manufactured_orders(int coarse_n, int fine_n, const Marching& how = {}) {
 }
 
 // The issue's targets on one pair: velocity orders >= 1.9, pressure >= 1.8 (L2 and max).
-void check_issue_targets(int coarse_n, int fine_n, const Marching& how) {
-  const Orders o = manufactured_orders(coarse_n, fine_n, how);
+void check_issue_targets(int coarse_n, int fine_n, const Marching& how, const CubeMap& map = warped) {
+  const Orders o = manufactured_orders(coarse_n, fine_n, how, map);
   WARN("observed orders " << coarse_n << "^3 -> " << fine_n << "^3: velocity max " << o.v_max << ", L2 " << o.v_l2 << "; pressure max " << o.p_max
                           << ", L2 " << o.p_l2);
   CHECK(o.v_l2 >= 1.9);
@@ -305,11 +315,24 @@ TEST_CASE("a 3D manufactured solution, 33^3 -> 65^3", "[.][mms3d_65]") {
   // near (0.72, 0.47, 0.55) of the cube's parameters on 33^3, 49^3 and 65^3 (0.000689, 0.000337,
   // 0.000198; a temporary probe): e / h^2 0.705, 0.776, 0.812, which 0.918 - 6.8 h fits (second
   // order with a large h^3 term of the other sign: the pair orders rise, 1.77 on 33 -> 49, 1.83
-  // on 49 -> 65; by the fit 65 -> 129 would give 1.91). At the node (23, 15, 18) / 32 itself
+  // on 49 -> 65; by the fit 65 -> 129 would give 1.91). The h^3 term is the warp's: with
+  // sin(pi s) for the y-map's sin(2 pi s), 33^3 -> 49^3 gives 2.06 (1.78 with it; 1.86 with
+  // upwind3, 1.88 at nu = 1; temporary probes, docs/flow-solver.md "3D"). At the node (23, 15, 18) / 32 itself
   // e_w / h^2 is 0.7055 and 0.8088 on 33^3 and 65^3. With the linear fluxes (2026-12-21, from rest, 65^3 at step 550): velocity
   // max 0.00168718 -> 0.00043632 (1.95), L2 1.98; pressure max 0.027317 -> 0.0081834 (1.74, on
   // the edge at (n-1, 0, n-3)), L2 2.13.
   check_issue_targets(33, 65, {.stepping = PseudoTime::Local, .local_number = 2, .tolerance = 1e-6, .comm = MPI_COMM_WORLD, .from_exact = true});
+}
+
+TEST_CASE("a 3D manufactured solution on the cube warped once, 33^3 -> 49^3", "[.][mms3d_warp]") {
+  // Where the velocity max's h^3 term of [mms3d_65] comes from: the same march on warped_once,
+  // two ranks (mpirun -np 2 build/tests/unit_tests "[mms3d_warp]"; scripts/validate.sh
+  // mms3d_warp, about 6 minutes). Measured 2026-12-22 (one rank, 20 minutes beside three other
+  // runs): velocity max 0.000625222 -> 0.000271485 (order 2.06; on the twice-warped cube 1.78),
+  // L2 2.11; pressure max 1.97, L2 2.25: every target met on the first pair. On the twice-warped cube neither upwind3 (1.86)
+  // nor nu = 1 (1.88) reaches 1.9 on this pair: the term is the grid's, not the convection's.
+  check_issue_targets(33, 49, {.stepping = PseudoTime::Local, .local_number = 2, .tolerance = 1e-6, .comm = MPI_COMM_WORLD, .from_exact = true},
+                      warped_once);
 }
 
 TEST_CASE("a 3D manufactured solution, 49^3 -> 97^3", "[.][mms3d_97]") {
