@@ -37,6 +37,10 @@ check "the fluid holds the lid back (fx_viscous < 0)" awk -F, 'END { exit !($5 <
 check "it wrote 20 steps of probes" test "$(wc -l <"$dir/run1/probes.csv")" = 21
 check "probes.csv names its columns" bash -c "head -1 '$dir/run1/probes.csv' | grep -q 'centre_u,centre_v,centre_p,near_lid_u'"
 check "the flow near the lid follows it (near_lid_u > 0)" awk -F, 'END { exit !($6 > 0) }' "$dir/run1/probes.csv"
+# ... unless the case says otherwise.
+sed 's/end: 1.0}/end: 0.1}/; s/progress_every: 5,/progress_every: 5, time_consistent_smoothing: false,/' "$dir/cavity.yaml" >"$dir/averaged.yaml"
+run_towtank run "$dir/averaged.yaml" --output "$dir/averaged"
+check "solver.time_consistent_smoothing: false in a time-accurate run is taken" says "Rhie-Chow smoothing: from the averaged old velocities"
 
 # Checkpoint and restart: a run stopped at step 10 and restarted from its checkpoint ends exactly as
 # the uninterrupted run (residual history and samples byte for byte).
