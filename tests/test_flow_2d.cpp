@@ -190,6 +190,35 @@ TEST_CASE("a run restored from a checkpoint continues exactly as the uninterrupt
   CHECK(restarted.time() == full.time());
 }
 
+TEST_CASE("a checkpoint is refused by a run with the other Rhie-Chow smoothing", "[flow2d][restart]") {
+  // A run continues exactly only with the smoothing that wrote its checkpoint: the message names
+  // the file and the key to set.
+  const bool written = GENERATE(false, true);
+  const DualMesh2d mesh(skewed_block(9, 9));
+  const std::vector<BoundaryCondition2d> sides = {BoundaryCondition2d::wall(), BoundaryCondition2d::wall(), BoundaryCondition2d::wall(),
+                                                    BoundaryCondition2d::wall(Eigen::Vector2d(1, 0))};
+  FlowOptions o;
+  o.time_step = 0.05;
+  o.time_consistent_smoothing = written;
+  IncompressibleFlow2d first(mesh, sides, o);
+  for (int n = 0; n < 3; ++n) first.step();
+  const auto file = std::filesystem::temp_directory_path() / ("flow_smoothing_" + std::to_string(::getpid()) + ".h5");
+  {
+    CheckpointWriter w(file);
+    first.save(w, "flow");
+    w.commit();
+  }
+  o.time_consistent_smoothing = !written;
+  IncompressibleFlow2d other(mesh, sides, o);
+  const std::string key = std::string("time_consistent_smoothing: ") + (written ? "true" : "false");
+  CHECK_THROWS_WITH(other.restore(CheckpointReader(file), "flow", file.string()),
+                    Catch::Contains(file.string()) && Catch::Contains("written with solver." + key) && Catch::Contains("add `" + key + "`"));
+  o.time_consistent_smoothing = written;
+  IncompressibleFlow2d same(mesh, sides, o);
+  CHECK_NOTHROW(same.restore(CheckpointReader(file), "flow", file.string()));
+  std::filesystem::remove(file);
+}
+
 TEST_CASE("wall forces: pressure exact for linear fields, viscous for quadratic profiles (Eqs. 40-41)", "[flow2d][forces]") {
   // A sheared grid with straight sides: x = s + 0.3 t, y = 0.8 t, s, t in [0, 1] (area 0.8).
   StructuredBlock b("sheared", 13, 9, 1);

@@ -45,8 +45,23 @@ template <int D>
 void IncompressibleFlow<D>::save(CheckpointWriter& w, const std::string& group) const {
   w.write(group + "/time", std::vector<double>{time_});
   w.write(group + "/steps", std::vector<std::int64_t>{steps_});
+  w.write(group + "/time_consistent_smoothing", std::vector<std::int64_t>{opt_.time_consistent_smoothing ? 1 : 0});
   for (const auto& [name, values] : checkpoint_fields(*this)) w.write(group + "/" + name, *values);
 }
+
+namespace {
+
+// Which smoothing wrote a checkpoint: its record, or (written before 2026-12-22, when the record
+// came) its smoothing parts, all zero with the option off.
+bool written_time_consistent(const CheckpointReader& r, const std::string& group) {
+  if (r.has(group + "/time_consistent_smoothing")) return r.integers(group + "/time_consistent_smoothing").at(0) != 0;
+  for (const char* name : {"/smoothing", "/smoothing_previous"})
+    for (double v : r.doubles(group + name))
+      if (v != 0) return true;
+  return false;
+}
+
+}  // namespace
 
 template <int D>
 void IncompressibleFlow<D>::restore(const CheckpointReader& r, const std::string& group, const std::string& file) {
@@ -60,6 +75,14 @@ void IncompressibleFlow<D>::restore(const CheckpointReader& r, const std::string
   if (!has_smoothing && opt_.time_consistent_smoothing)
     throw InputError(file + ": the checkpoint has no " + group + "/smoothing_previous (written by a towtank before the time-consistent "
                      "Rhie-Chow smoothing), which solver.time_consistent_smoothing needs; restart without it, or from the beginning");
+  // A run continues exactly only with the smoothing that wrote its checkpoint (the default of
+  // time-accurate runs changed on 2026-12-22).
+  if (has_smoothing && written_time_consistent(r, group) != opt_.time_consistent_smoothing) {
+    const std::string written = opt_.time_consistent_smoothing ? "false" : "true";
+    throw InputError(file + ": the checkpoint was written with solver.time_consistent_smoothing: " + written +
+                     ", this run has the other; add `time_consistent_smoothing: " + written +
+                     "` to the case's solver section to continue it exactly, or start from the beginning");
+  }
   if (D == 2 && r.has(group + "/w")) throw InputError(file + ": the checkpoint is of a 3D flow (it has " + group + "/w); this case is 2D");
   if (D == 3 && !r.has(group + "/w")) throw InputError(file + ": the checkpoint is of a 2D flow (it has no " + group + "/w); this case is 3D");
   for (const auto& [name, values] : checkpoint_fields(*this)) {

@@ -57,6 +57,9 @@ sed 's/end: 1.0}/end: 0.1}/' "$dir/cavity.yaml" >"$dir/other_dt.yaml"
 sed -i 's/step: 0.05,/step: 0.02,/' "$dir/other_dt.yaml"
 run_towtank run "$dir/other_dt.yaml" --output "$dir/split" --restart "$dir/split/checkpoint.h5"
 check "a restart with another time step is refused" says "restart with the same step"
+run_towtank run "$dir/averaged.yaml" --output "$dir/split" --restart "$dir/split/checkpoint.h5"
+check "a restart with the other Rhie-Chow smoothing is refused (exit 2)" rc 2
+check "... naming the key to set" says "add \`time_consistent_smoothing: true\`"
 # SIGTERM: the run writes a checkpoint after the current step and says how to continue.
 sed 's/end: 1.0}/end: 200.0}/; s/vtk_every: 10/vtk_every: 0/' "$dir/cavity.yaml" >"$dir/long.yaml"
 "$towtank" run "$dir/long.yaml" --output "$dir/long_cut" >"$dir/out" 2>&1 &
