@@ -25,7 +25,7 @@
 #   scripts/validate.sh mms3d_fine    the same, 21^3 -> 41^3 (about 10 minutes, local pseudo-time steps)
 #   scripts/validate.sh mms3d_65      the same, 33^3 -> 65^3 on two MPI ranks, from the exact solution
 #   scripts/validate.sh mms3d_97      the same, 49^3 -> 97^3 on two MPI ranks, from the exact solution (about an hour)
-#   scripts/validate.sh mms3d_warp    33^3 -> 49^3 on the cube warped once (sin(pi s) for sin(2 pi s)), two MPI ranks (6 minutes)
+#   scripts/validate.sh mms3d_warp    33^3 -> 49^3 on the cube warped once (sin(pi s) for sin(2 pi s)), two MPI ranks (4 minutes)
 #   scripts/validate.sh mms2d         the 2D manufactured solution on the unit square, 33 -> 65 -> 129
 #   scripts/validate.sh mms_squares   ... on the warped and the skewed square, 33 -> 65 (local pseudo-time steps)
 #   scripts/validate.sh mms_corner    the skewed square's largest pressure error, 65 -> 257, quadratic face fluxes (known defect 9; 5 minutes)

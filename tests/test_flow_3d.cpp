@@ -327,10 +327,11 @@ TEST_CASE("a 3D manufactured solution, 33^3 -> 65^3", "[.][mms3d_65]") {
 TEST_CASE("a 3D manufactured solution on the cube warped once, 33^3 -> 49^3", "[.][mms3d_warp]") {
   // Where the velocity max's h^3 term of [mms3d_65] comes from: the same march on warped_once,
   // two ranks (mpirun -np 2 build/tests/unit_tests "[mms3d_warp]"; scripts/validate.sh
-  // mms3d_warp, about 6 minutes). Measured 2026-12-22 (one rank, 20 minutes beside three other
-  // runs): velocity max 0.000625222 -> 0.000271485 (order 2.06; on the twice-warped cube 1.78),
-  // L2 2.11; pressure max 1.97, L2 2.25: every target met on the first pair. On the twice-warped cube neither upwind3 (1.86)
-  // nor nu = 1 (1.88) reaches 1.9 on this pair: the term is the grid's, not the convection's.
+  // mms3d_warp, 3.5 minutes on an idle machine). Measured 2026-12-22 (one rank and two, the same
+  // figures): velocity max 0.000625222 -> 0.000271485 (order 2.06; on the twice-warped cube
+  // 1.78), L2 2.11; pressure max 1.97, L2 2.25: every target met on the first pair. On the
+  // twice-warped cube neither upwind3 (1.86) nor nu = 1 (1.88) reaches 1.9 on this pair: the
+  // term is the grid's, not the convection's.
   check_issue_targets(33, 49, {.stepping = PseudoTime::Local, .local_number = 2, .tolerance = 1e-6, .comm = MPI_COMM_WORLD, .from_exact = true},
                       warped_once);
 }
