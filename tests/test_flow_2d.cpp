@@ -157,13 +157,28 @@ TEST_CASE("a diverging run stops with the step, the variable and the grid point"
                                       Catch::Contains("Reduce the time step"));
 }
 
+namespace {
+
+// The lid-driven cavity's sides: three walls and the lid, the fourth side, moving at u = 1.
+std::vector<BoundaryCondition2d> cavity_sides() {
+  return {BoundaryCondition2d::wall(), BoundaryCondition2d::wall(), BoundaryCondition2d::wall(), BoundaryCondition2d::wall(Eigen::Vector2d(1, 0))};
+}
+
+// The flow's state as a checkpoint file, its group "flow".
+void write_checkpoint(const IncompressibleFlow2d& flow, const std::filesystem::path& file) {
+  CheckpointWriter w(file);
+  flow.save(w, "flow");
+  w.commit();
+}
+
+}  // namespace
+
 TEST_CASE("a run restored from a checkpoint continues exactly as the uninterrupted run", "[flow2d][restart]") {
   // The lid-driven cavity on a skewed grid (the non-orthogonal sweeps act), with and without the
   // time-consistent smoothing (its parts of the last two steps' fluxes are in the checkpoint).
   const bool time_consistent = GENERATE(false, true);
   const DualMesh2d mesh(skewed_block(17, 17));
-  const std::vector<BoundaryCondition2d> sides = {BoundaryCondition2d::wall(), BoundaryCondition2d::wall(), BoundaryCondition2d::wall(),
-                                                    BoundaryCondition2d::wall(Eigen::Vector2d(1, 0))};
+  const std::vector<BoundaryCondition2d> sides = cavity_sides();
   FlowOptions o;
   o.reynolds = 100;
   o.time_step = 0.05;
@@ -171,11 +186,7 @@ TEST_CASE("a run restored from a checkpoint continues exactly as the uninterrupt
   IncompressibleFlow2d full(mesh, sides, o);
   for (int n = 0; n < 10; ++n) full.step();
   const auto file = std::filesystem::temp_directory_path() / ("flow_restart_" + std::to_string(::getpid()) + ".h5");
-  {
-    CheckpointWriter w(file);
-    full.save(w, "flow");
-    w.commit();
-  }
+  write_checkpoint(full, file);
   for (int n = 0; n < 10; ++n) full.step();
   IncompressibleFlow2d restarted(mesh, sides, o);
   restarted.restore(CheckpointReader(file), "flow", file.string());
@@ -195,19 +206,14 @@ TEST_CASE("a checkpoint is refused by a run with the other Rhie-Chow smoothing",
   // the file and the key to set.
   const bool written = GENERATE(false, true);
   const DualMesh2d mesh(skewed_block(9, 9));
-  const std::vector<BoundaryCondition2d> sides = {BoundaryCondition2d::wall(), BoundaryCondition2d::wall(), BoundaryCondition2d::wall(),
-                                                    BoundaryCondition2d::wall(Eigen::Vector2d(1, 0))};
+  const std::vector<BoundaryCondition2d> sides = cavity_sides();
   FlowOptions o;
   o.time_step = 0.05;
   o.time_consistent_smoothing = written;
   IncompressibleFlow2d first(mesh, sides, o);
   for (int n = 0; n < 3; ++n) first.step();
   const auto file = std::filesystem::temp_directory_path() / ("flow_smoothing_" + std::to_string(::getpid()) + ".h5");
-  {
-    CheckpointWriter w(file);
-    first.save(w, "flow");
-    w.commit();
-  }
+  write_checkpoint(first, file);
   o.time_consistent_smoothing = !written;
   IncompressibleFlow2d other(mesh, sides, o);
   const std::string key = std::string("time_consistent_smoothing: ") + (written ? "true" : "false");
