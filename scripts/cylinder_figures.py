@@ -78,6 +78,7 @@ def shedding(run, start):
     print(f"c_D_mean = {sum(cd[k] for k in window) / len(window):.6f}")
     print(f"c_D_amplitude = {(max(cd[k] for k in window) - min(cd[k] for k in window)) / 2:.6f}")
     print(f"c_L_amplitude = {(max(cl[k] for k in window) - min(cl[k] for k in window)) / 2:.6f}")
+    print(f"c_L_mean = {sum(cl[k] for k in window) / len(window):.6f}")  # 0 for a symmetric body
     print(f"c_D_max = {max(cd[k] for k in window):.6f}")
     print(f"c_L_max = {max(cl[k] for k in window):.6f}")
     try:

@@ -7,6 +7,8 @@
 #   scripts/validate.sh dfg_2d2       DFG 2D-2 (Re 100, periodic) on three five-block grids
 #   scripts/validate.sh cylinder_overset   DFG 2D-1 on three overset grids (an O-grid on a Cartesian
 #                                     channel grid), against the benchmark and the five-block grids
+#   scripts/validate.sh cylinder_overset_2d2   DFG 2D-2 on the same three overset grids, against the
+#                                     benchmark and the five-block grids of dfg_2d2
 #   scripts/validate.sh oscillating_cylinder   a cylinder oscillating in fluid at rest (Duetsch et al.
 #                                     1998, Re 100, KC 5) on moving overset grids, three grid sets
 #                                     (dt 0.02 0.01 0.005; STEPS="0.01 0.01 0.01": all at one step, a
@@ -181,14 +183,21 @@ dfg_2d1() {
 # DFG 2D-1 on overset grids: cases/cylinder_overset's assembly with its two `generate:` lines
 # (the cylinder's O-grid, the channel) replaced by each level's (refinement ratio 2), into
 # OUT/g1, g2, g3, with the five-block grids' time steps.
-cylinder_overset() {
-  local out=validation/cylinder_overset src=cases/cylinder_overset steps=(0.05 0.05 0.0125)
+# The DFG overset grids of level G (1, 2, 3: the O-grid 65, 129, 257 around, the channel grid
+# refined with it) into OUT/gG/assembly.yaml, from cases/cylinder_overset/assembly.yaml.
+overset_dfg_assembly() {
+  local g=$1 out=$2
   local ogrid=("ni: 15, nj: 65, nk: 1, wall_spacing: 0.02" "ni: 29, nj: 129, nk: 1, wall_spacing: 0.01" "ni: 57, nj: 257, nk: 1, wall_spacing: 0.005")
   local channel=("ni: 91, nj: 34, nk: 1, x_spacing_start: 0.11" "ni: 181, nj: 67, nk: 1, x_spacing_start: 0.055" "ni: 361, nj: 133, nk: 1, x_spacing_start: 0.0275")
+  mkdir -p "$out/g$g"
+  sed -e "/kind: cylinder_ogrid/s|ni: .*, wall_spacing: [0-9.]*|${ogrid[$((g - 1))]}|" \
+      -e "/kind: box/s|ni: .*, x_spacing_start: [0-9.]*|${channel[$((g - 1))]}|" cases/cylinder_overset/assembly.yaml >"$out/g$g/assembly.yaml"
+}
+
+cylinder_overset() {
+  local out=validation/cylinder_overset src=cases/cylinder_overset steps=(0.05 0.05 0.0125)
   for g in 1 2 3; do
-    mkdir -p "$out/g$g"
-    sed -e "/kind: cylinder_ogrid/s|ni: .*, wall_spacing: [0-9.]*|${ogrid[$((g - 1))]}|" \
-        -e "/kind: box/s|ni: .*, x_spacing_start: [0-9.]*|${channel[$((g - 1))]}|" "$src/assembly.yaml" >"$out/g$g/assembly.yaml"
+    overset_dfg_assembly "$g" "$out"
     sed "s|^  step: .*|  step: ${steps[$((g - 1))]}|" "$src/case.yaml" >"$out/g$g/case.yaml"
     echo "== cylinder_overset grid $g: $(grep -c 'generate' "$out/g$g/assembly.yaml") grids; $(grep -o 'ni: [0-9]*, nj: [0-9]*' "$out/g$g/assembly.yaml" | tr '\n' ' ')"
     [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/g$g/case.yaml" --output "$out/g$g" | grep -E "steady|step .* t |overset|connectivity:" | tail -n 4
@@ -345,13 +354,43 @@ dfg_2d2() {
     "kind: dfg_channel, quarter: 16, radial: 13, wall_spacing: 0.02, wake: 49" \
     "kind: dfg_channel, quarter: 32, radial: 25, wall_spacing: 0.01, wake: 97" \
     "kind: dfg_channel, quarter: 64, radial: 49, wall_spacing: 0.005, wake: 193"
+  dfg_2d2_summary "$out" "DFG 2D-2, Re = 100" "(quarter 16, 32, 64)"
+  dfg_2d2_plot "$out" dfg_2d2 'DFG 2D-2 (Re = 100), five point-matched blocks: towtank on three grids'
+}
+
+# DFG 2D-2 on the three overset grids of cylinder_overset (cases/cylinder_overset/case_2d2.yaml:
+# from rest, dt 0.01 to t = 60), against the benchmark and the five-block grids of dfg_2d2.
+cylinder_overset_2d2() {
+  local out=validation/cylinder_overset_2d2
+  for g in 1 2 3; do
+    overset_dfg_assembly "$g" "$out"
+    cp cases/cylinder_overset/case_2d2.yaml "$out/g$g/case.yaml"
+    echo "== cylinder_overset_2d2 grid $g: $(grep -o 'ni: [0-9]*, nj: [0-9]*' "$out/g$g/assembly.yaml" | tr '\n' ' ')"
+    [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/g$g/case.yaml" --output "$out/g$g" | grep -E "flow step|overset|connectivity:" | tail -n 3
+  done
+  dfg_2d2_summary "$out" "DFG 2D-2 on overset grids, Re = 100" "(the O-grid 65, 129, 257 around)"
+  for g in 1 2 3; do
+    local mb=validation/dfg_2d2/g$g/figures.txt
+    [ -f "$mb" ] || continue
+    for key in strouhal delta_p_half_period_after_lift_max c_D_mean c_L_amplitude; do
+      versus "$key grid $g against the five-block grid's" "$(figure "$out/g$g/figures.txt" "$key")" "$(figure "$mb" "$key")" | sed 's/^fine grid: //'
+    done | tee -a "$out/summary.txt"
+  done
+  dfg_2d2_plot "$out" cylinder_overset_2d2 'DFG 2D-2 (Re = 100) on overset grids (an O-grid on a Cartesian channel grid): towtank on three grids'
+}
+
+# The DFG 2D-2 figures of OUT/g1..g3 (scripts/cylinder_figures.py shedding from t = 30): order,
+# extrapolation and GCI, then the fine grid against the benchmark's intervals, into OUT/summary.txt.
+dfg_2d2_summary() {
+  local out=$1 title=$2 grids=$3
   for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py shedding "$out/g$g" --from 30 >"$out/g$g/figures.txt"; done
   {
-    echo "# DFG 2D-2, Re = 100; statistics over whole lift periods after t = 30; grids g1 g2 g3 (quarter 16, 32, 64); order, extrapolated value, GCI"
+    echo "# $title; statistics over whole lift periods after t = 30; grids g1 g2 g3 $grids; order, extrapolated value, GCI"
     converge "$out" strouhal
     converge "$out" delta_p_half_period_after_lift_max
     converge "$out" c_D_max
     converge "$out" c_L_max
+    for g in 1 2 3; do echo "grid $g: c_D mean $(figure "$out/g$g/figures.txt" c_D_mean), c_L amplitude $(figure "$out/g$g/figures.txt" c_L_amplitude), c_L mean $(figure "$out/g$g/figures.txt" c_L_mean)"; done
   } | tee "$out/summary.txt"
   local st dp
   st=$(figure "$out/g3/figures.txt" strouhal)
@@ -360,11 +399,16 @@ dfg_2d2() {
     printf "fine grid: St %.4f (interval 0.2950-0.3050) %s\n", st, (st >= 0.295 && st <= 0.305) ? "PASS" : "MISS"
     printf "fine grid: Delta p at t0 + 1/(2f) %.4f (interval 2.4600-2.5000) %s\n", dp, (dp >= 2.46 && dp <= 2.50) ? "PASS" : "MISS"
   }' | tee -a "$out/summary.txt"
+}
+
+# OUT/NAME.png: lift and drag over t = 40-60 on the three grids of OUT.
+dfg_2d2_plot() {
+  local out=$1 name=$2 title=$3
   gnuplot <<GP
 set terminal pngcairo size 1100,450
-set output '$out/dfg_2d2.png'
+set output '$out/$name.png'
 set datafile separator ','
-set multiplot layout 1,2 title 'DFG 2D-2 (Re = 100), five point-matched blocks: towtank on three grids'
+set multiplot layout 1,2 title '$title'
 set grid
 set xlabel 't U_{mean} / D'; set ylabel 'c_L'
 set xrange [40:60]
@@ -373,7 +417,7 @@ set ylabel 'c_D'
 plot for [g=1:3] '$out/g'.g.'/forces.csv' using 2:7 with lines lw 2 title 'grid '.g
 unset multiplot
 GP
-  echo "plot: $out/dfg_2d2.png"
+  echo "plot: $out/$name.png"
 }
 
 dfg_2d3() {
@@ -528,6 +572,7 @@ case "$name" in
   translating_sphere) translating_sphere ;;
   sphere_buoyancy) sphere_buoyancy ;;
   dfg_2d2) dfg_2d2 ;;
+  cylinder_overset_2d2) cylinder_overset_2d2 ;;
   cylinder) cylinder ;;
   cylinder_shedding) cylinder_shedding ;;
   dfg_2d3) dfg_2d3 ;;
@@ -541,5 +586,5 @@ case "$name" in
   mms_squares) mms_squares ;;
   mms_corner) mms_corner ;;
   mms_features) mms_features ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms3d_65 | mms3d_97 | mms3d_warp | mms2d | mms_squares | mms_corner | mms_features" >&2; exit 2 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | cylinder_overset_2d2 | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms3d_65 | mms3d_97 | mms3d_warp | mms2d | mms_squares | mms_corner | mms_features" >&2; exit 2 ;;
 esac
