@@ -15,6 +15,8 @@
 #                                     study in space alone; LAUNCH="mpirun -np 2": each run on 2 ranks)
 #   scripts/validate.sh translating_sphere   a sphere moving through fluid at rest (3D, moving overset
 #                                     grids, a hybrid refinement box) against the fixed sphere in a stream
+#   scripts/validate.sh translating_cylinder   the force noise where a moving O-grid makes a fixed
+#                                     grid's points change roles: two time steps, two spacings, two overlaps (8 minutes)
 #   scripts/validate.sh sphere_buoyancy   fluid at rest around a sphere under six overlapping surface
 #                                     patches (overlapping walls): its pressure force against Archimedes'
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
@@ -552,6 +554,49 @@ mms_corner() { orders_test mms_corner "[mms_skewed_corner]"; }
 # ... which grid feature gave defect 9, with and without the quadratic face fluxes ([mms_grid_features]).
 mms_features() { orders_test mms_features "[mms_grid_features]"; }
 
+# The moving-overset force noise (cases/translating_cylinder; docs/validation.md): c_D less its
+# centred moving average over +-0.1 (1.25 near-box cells of travel), rms and largest over t = 2
+# to 2.4. The near box's spacing 0.08 at dt 0.02 and 0.01, spacing 0.04 at dt 0.01, the O-grid
+# to r = 2.5 instead of 1.5 (its fringe in smoother flow), and the grids turning about the
+# cylinder's axis at the same wall speed (relative motion without role changes).
+translating_cylinder() {
+  local out=validation/translating_cylinder src=cases/translating_cylinder name ni nj dt dof ogrid
+  mkdir -p "$out"
+  : >"$out/summary.txt"
+  for run in "h0.08_dt0.02 176 76 0.02 surge 1.5,41" "h0.08_dt0.01 176 76 0.01 surge 1.5,41" "h0.04_dt0.01 351 151 0.01 surge 1.5,41" \
+             "h0.08_dt0.01_r2.5 176 76 0.01 surge 2.5,51" "h0.08_dt0.01_turning 176 76 0.01 yaw 1.5,41"; do
+    read -r name ni nj dt dof ogrid <<<"$run"
+    mkdir -p "$out/$name"
+    sed -e "/x_min: -10/s|ni: 176, nj: 76|ni: $ni, nj: $nj|" -e "s|outer_radius: 1.5, ni: 41|outer_radius: ${ogrid%,*}, ni: ${ogrid#*,}|" "$src/assembly.yaml" >"$out/$name/assembly.yaml"
+    sed -e "s|^  step: .*|  step: $dt|" "$src/case.yaml" >"$out/$name/case.yaml"
+    # 2 rad/s (114.59 degrees/s): the wall's speed 1, as the translation's
+    [ "$dof" = yaw ] && sed -i "s|surge: {mode: prescribed, motion: ramp, rate_max: -1,|yaw: {mode: prescribed, motion: ramp, rate_max: 114.59,|" "$out/$name/case.yaml"
+    echo "== translating_cylinder $name"
+    [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/$name/case.yaml" --output "$out/$name" | grep -E "flow step|connectivity:" | tail -n 2
+    awk -F, -v name="$name" 'NR > 1 { t[NR] = $2; x[NR] = $7; n = NR }
+      END { for (i = 2; i <= n; ++i) if (t[i] >= 2 && t[i] <= 2.4) {
+              s = 0; m = 0
+              for (j = 2; j <= n; ++j) if (t[j] >= t[i] - 0.1 - 1e-9 && t[j] <= t[i] + 0.1 + 1e-9) { s += x[j]; m++ }
+              d = x[i] - s / m; q += d * d; c++; if (d < 0) d = -d; if (d > big) big = d; mean += x[i] }
+            printf "%s: c_D %.4f at t = 2-2.4, its noise rms %.5f, largest %.5f\n", name, mean / c, sqrt(q / c), big }' \
+      "$out/$name/forces.csv" | tee -a "$out/summary.txt"
+  done
+  gnuplot <<GP
+set terminal pngcairo size 900,500
+set output '$out/translating_cylinder.png'
+set datafile separator ','
+set title 'A cylinder moving at U = 1 over a fixed near box (Re 40): c_D on moving overset grids'
+set grid
+set xlabel 't U / D'; set ylabel 'c_D'
+set xrange [1.5:2.5]
+plot '$out/h0.08_dt0.02/forces.csv' using 2:7 with linespoints lw 2 title 'near box 0.08, dt 0.02', \
+     '$out/h0.08_dt0.01/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01', \
+     '$out/h0.04_dt0.01/forces.csv' using 2:7 with lines lw 2 title 'near box 0.04, dt 0.01', \
+     '$out/h0.08_dt0.01_r2.5/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01, O-grid to r = 2.5'
+GP
+  echo "plot: $out/translating_cylinder.png"
+}
+
 # The buoyancy of a sphere under overlapping patches (cases/sphere_buoyancy, issue 6): the pressure
 # force at the end against (4/3) pi R^3, R = 0.5, within 0.5 %.
 sphere_buoyancy() {
@@ -570,6 +615,7 @@ case "$name" in
   cylinder_overset) cylinder_overset ;;
   oscillating_cylinder) oscillating_cylinder ;;
   translating_sphere) translating_sphere ;;
+  translating_cylinder) translating_cylinder ;;
   sphere_buoyancy) sphere_buoyancy ;;
   dfg_2d2) dfg_2d2 ;;
   cylinder_overset_2d2) cylinder_overset_2d2 ;;
@@ -586,5 +632,5 @@ case "$name" in
   mms_squares) mms_squares ;;
   mms_corner) mms_corner ;;
   mms_features) mms_features ;;
-  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | cylinder_overset_2d2 | oscillating_cylinder | translating_sphere | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms3d_65 | mms3d_97 | mms3d_warp | mms2d | mms_squares | mms_corner | mms_features" >&2; exit 2 ;;
+  *) echo "usage: scripts/validate.sh cavity | dfg_2d1 | dfg_2d2 | cylinder_overset | cylinder_overset_2d2 | oscillating_cylinder | translating_sphere | translating_cylinder | sphere_buoyancy | dfg_2d3 | cylinder | cylinder_shedding | sphere | mms3d | mms3d_fine | mms3d_65 | mms3d_97 | mms3d_warp | mms2d | mms_squares | mms_corner | mms_features" >&2; exit 2 ;;
 esac
