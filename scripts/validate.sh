@@ -182,9 +182,6 @@ dfg_2d1() {
     'grid (4 q points around the cylinder)' "('q = 16' 1, 'q = 32' 2, 'q = 64' 3)" towtank
 }
 
-# DFG 2D-1 on overset grids: cases/cylinder_overset's assembly with its two `generate:` lines
-# (the cylinder's O-grid, the channel) replaced by each level's (refinement ratio 2), into
-# OUT/g1, g2, g3, with the five-block grids' time steps.
 # The DFG overset grids of level G (1, 2, 3: the O-grid 65, 129, 257 around, the channel grid
 # refined with it) into OUT/gG/assembly.yaml, from cases/cylinder_overset/assembly.yaml.
 overset_dfg_assembly() {
@@ -196,6 +193,9 @@ overset_dfg_assembly() {
       -e "/kind: box/s|ni: .*, x_spacing_start: [0-9.]*|${channel[$((g - 1))]}|" cases/cylinder_overset/assembly.yaml >"$out/g$g/assembly.yaml"
 }
 
+# DFG 2D-1 on overset grids: cases/cylinder_overset's assembly with its two `generate:` lines
+# (the cylinder's O-grid, the channel) replaced by each level's (refinement ratio 2), into
+# OUT/g1, g2, g3, with the five-block grids' time steps.
 cylinder_overset() {
   local out=validation/cylinder_overset src=cases/cylinder_overset steps=(0.05 0.05 0.0125)
   for g in 1 2 3; do
