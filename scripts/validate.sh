@@ -16,7 +16,7 @@
 #   scripts/validate.sh translating_sphere   a sphere moving through fluid at rest (3D, moving overset
 #                                     grids, a hybrid refinement box) against the fixed sphere in a stream
 #   scripts/validate.sh translating_cylinder   the force noise where a moving O-grid makes a fixed
-#                                     grid's points change roles: two time steps, two spacings, two overlaps (8 minutes)
+#                                     grid's points change roles: two time steps, two spacings, overlaps, the grids turning (10 minutes)
 #   scripts/validate.sh sphere_buoyancy   fluid at rest around a sphere under six overlapping surface
 #                                     patches (overlapping walls): its pressure force against Archimedes'
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
@@ -557,22 +557,30 @@ mms_features() { orders_test mms_features "[mms_grid_features]"; }
 # The moving-overset force noise (cases/translating_cylinder; docs/validation.md): c_D less its
 # centred moving average over +-0.1 (1.25 near-box cells of travel), rms and largest over t = 2
 # to 2.4. The near box's spacing 0.08 at dt 0.02 and 0.01, spacing 0.04 at dt 0.01, the O-grid
-# to r = 2.5 instead of 1.5 (its fringe in smoother flow), and the grids turning about the
-# cylinder's axis at the same wall speed (relative motion without role changes).
+# to r = 2.5 instead of 1.5 (its fringe in smoother flow), the connectivity's finer_ratio 0.3
+# instead of 0.9 (the O-grid's fringe then takes no receptor donors), and the grids turning about
+# the cylinder's axis at the same wall speed (relative motion without role changes).
 translating_cylinder() {
-  local out=validation/translating_cylinder src=cases/translating_cylinder name ni nj dt dof ogrid
+  local out=validation/translating_cylinder src=cases/translating_cylinder name ni nj dt dof ogrid finer
   mkdir -p "$out"
   : >"$out/summary.txt"
   for run in "h0.08_dt0.02 176 76 0.02 surge 1.5,41" "h0.08_dt0.01 176 76 0.01 surge 1.5,41" "h0.04_dt0.01 351 151 0.01 surge 1.5,41" \
-             "h0.08_dt0.01_r2.5 176 76 0.01 surge 2.5,51" "h0.08_dt0.01_turning 176 76 0.01 yaw 1.5,41"; do
-    read -r name ni nj dt dof ogrid <<<"$run"
+             "h0.08_dt0.01_r2.5 176 76 0.01 surge 2.5,51" "h0.08_dt0.01_finer0.3 176 76 0.01 surge 1.5,41 0.3" \
+             "h0.08_dt0.01_turning 176 76 0.01 yaw 1.5,41"; do
+    read -r name ni nj dt dof ogrid finer <<<"$run"
     mkdir -p "$out/$name"
-    sed -e "/x_min: -10/s|ni: 176, nj: 76|ni: $ni, nj: $nj|" -e "s|outer_radius: 1.5, ni: 41|outer_radius: ${ogrid%,*}, ni: ${ogrid#*,}|" "$src/assembly.yaml" >"$out/$name/assembly.yaml"
+    sed -e "/x_min: -10/s|ni: 176, nj: 76|ni: $ni, nj: $nj|" -e "s|outer_radius: 1.5, ni: 41|outer_radius: ${ogrid%,*}, ni: ${ogrid#*,}|" \
+        -e "s|^objects:|connectivity: {finer_ratio: ${finer:-0.9}}\nobjects:|" "$src/assembly.yaml" >"$out/$name/assembly.yaml"
     sed -e "s|^  step: .*|  step: $dt|" "$src/case.yaml" >"$out/$name/case.yaml"
     # 2 rad/s (114.59 degrees/s): the wall's speed 1, as the translation's
     [ "$dof" = yaw ] && sed -i "s|surge: {mode: prescribed, motion: ramp, rate_max: -1,|yaw: {mode: prescribed, motion: ramp, rate_max: 114.59,|" "$out/$name/case.yaml"
     echo "== translating_cylinder $name"
     [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/$name/case.yaml" --output "$out/$name" | grep -E "flow step|connectivity:" | tail -n 2
+    # The O-grid's receptor chains where the grids start (docs/connectivity.md: the receptors whose
+    # donor cells put weight on receptors, and the largest such share).
+    "$BUILD_DIR/suggar_like/suggar_like" assemble "$out/$name/assembly.yaml" --dci "$out/$name/start.h5" |
+      awk -v name="$name" '$2 == "cylinder" { printf "%s: the O-grid at t = 0: %s receptors chained, at most %s of a weight on receptors\n", name, $(NF - 1), $NF }' |
+      tee -a "$out/summary.txt"
     awk -F, -v name="$name" 'NR > 1 { t[NR] = $2; x[NR] = $7; n = NR }
       END { for (i = 2; i <= n; ++i) if (t[i] >= 2 && t[i] <= 2.4) {
               s = 0; m = 0
@@ -592,7 +600,8 @@ set xrange [1.5:2.5]
 plot '$out/h0.08_dt0.02/forces.csv' using 2:7 with linespoints lw 2 title 'near box 0.08, dt 0.02', \
      '$out/h0.08_dt0.01/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01', \
      '$out/h0.04_dt0.01/forces.csv' using 2:7 with lines lw 2 title 'near box 0.04, dt 0.01', \
-     '$out/h0.08_dt0.01_r2.5/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01, O-grid to r = 2.5'
+     '$out/h0.08_dt0.01_r2.5/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01, O-grid to r = 2.5', \
+     '$out/h0.08_dt0.01_finer0.3/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01, finer_ratio 0.3'
 GP
   echo "plot: $out/translating_cylinder.png"
 }
