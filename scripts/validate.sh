@@ -570,7 +570,8 @@ translating_cylinder() {
     read -r name ni nj dt dof ogrid finer <<<"$run"
     mkdir -p "$out/$name"
     sed -e "/x_min: -10/s|ni: 176, nj: 76|ni: $ni, nj: $nj|" -e "s|outer_radius: 1.5, ni: 41|outer_radius: ${ogrid%,*}, ni: ${ogrid#*,}|" \
-        -e "s|^objects:|connectivity: {finer_ratio: ${finer:-0.9}}\nobjects:|" "$src/assembly.yaml" >"$out/$name/assembly.yaml"
+      "$src/assembly.yaml" >"$out/$name/assembly.yaml"
+    [ -z "$finer" ] || sed -i "s|^objects:|connectivity: {finer_ratio: $finer}\nobjects:|" "$out/$name/assembly.yaml"
     sed -e "s|^  step: .*|  step: $dt|" "$src/case.yaml" >"$out/$name/case.yaml"
     # 2 rad/s (114.59 degrees/s): the wall's speed 1, as the translation's
     [ "$dof" = yaw ] && sed -i "s|surge: {mode: prescribed, motion: ramp, rate_max: -1,|yaw: {mode: prescribed, motion: ramp, rate_max: 114.59,|" "$out/$name/case.yaml"
