@@ -429,6 +429,37 @@ bool ConnectivityEngine::choose_donors(std::size_t g) {
   return changed;
 }
 
+// A receptor's donor cell should hold field points only: a receptor corner is itself
+// interpolated, so the receptor's value lags the field's (a chain; docs/flow-solver.md, known
+// defect 10: at a moving grid's fringe the chains make the force noisy). Corners that are
+// receptors only because a finer grid covers them (overlap minimisation) go back to field points;
+// the next pass moves that grid's receptor band inward past them. Serial: it writes other grids'
+// flags, and the receptors are few.
+bool ConnectivityEngine::free_donor_corners(std::size_t g) {
+  const GridState& s = *state_[g];
+  bool changed = false;
+  for (std::size_t n = 0; n < s.status.size(); ++n) {
+    if (s.status[n] != kReceptor || s.chosen[n] < 0) continue;
+    const Candidate& cand = s.candidates[std::size_t(s.chosen[n])];
+    const GridLocator& loc = *locators_[cand.grid];
+    const StructuredBlock& hb = loc.block();
+    GridState& h = *state_[cand.grid];
+    const IJK cell = cell_ijk(loc, cand.cell);
+    const int corners = hb.is_planar() ? 4 : 8;
+    for (int q = 0; q < corners; ++q) {
+      const IJK corner = cell_corner(cell, q);
+      const std::size_t c = hb.index(corner.i, corner.j, corner.k);
+      std::uint8_t& f = h.flags[c];
+      const bool by_overlap_only = (f & kFiner) && !(f & (kFinerOff | kMandatory | kHoleFringe | kUncovered));
+      if (h.status[c] == kReceptor && by_overlap_only) {
+        f |= kFinerOff;
+        changed = true;
+      }
+    }
+  }
+  return changed;
+}
+
 bool ConnectivityEngine::decide() {
   constexpr int kMaxPasses = 16;
   bool changed = true;
@@ -437,6 +468,7 @@ bool ConnectivityEngine::decide() {
     for (std::size_t g = 0; g < assembly_.grids.size(); ++g) set_statuses(g);
     changed = false;
     for (std::size_t g = 0; g < assembly_.grids.size(); ++g) changed = choose_donors(g) || changed;
+    for (std::size_t g = 0; g < assembly_.grids.size(); ++g) changed = free_donor_corners(g) || changed;
     ++stats_.passes;
   }
   return !changed;

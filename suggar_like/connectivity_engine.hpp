@@ -83,6 +83,7 @@ class ConnectivityEngine {
   bool decide();
   void set_statuses(std::size_t g);
   bool choose_donors(std::size_t g);
+  bool free_donor_corners(std::size_t g);
   DomainConnectivity collect(const std::vector<RigidTransform>& t, long long step, long long iteration);
 
   const Assembly& assembly_;

@@ -15,6 +15,7 @@
 #include "shared/euler_angles.hpp"
 #include "shared/grid_generators/grid_generators.hpp"
 #include "suggar_like/assembly_file.hpp"
+#include "suggar_like/assembly_report.hpp"
 #include "suggar_like/connectivity_engine.hpp"
 #include "suggar_like/free_surface_conformation.hpp"
 #include "suggar_like/sphere_in_box.hpp"
@@ -182,6 +183,29 @@ TEST_CASE("every shipped assembly interpolates linear functions exactly, unmoved
     const DomainConnectivity d2 = fresh.assemble(grid_transforms(a), 1);
     CHECK(d2.iblank == d1.iblank);
     CHECK(d2.receptors.size() == d1.receptors.size());
+  }
+}
+
+// Known defect 10 (docs/flow-solver.md): a receptor whose donor cell has receptor corners (a
+// chain) makes a moving grid's force noisy. Points that overlap minimisation made receptors go
+// back to field points where they would be another receptor's donors, so on these assemblies,
+// each of which had chains before (36, 101, 106 and 106 of the O-grid's 258 receptors, the near
+// boxes 342 and 492), no grid has one, unmoved or moved along a path. (Chains through receptors
+// around a cut hole remain: two bodies whose grids each the other cuts, overset_two_bodies_2d.)
+TEST_CASE("no receptor takes its value from points that overlap minimisation made receptors", "[connectivity]") {
+  for (const std::string name : {"overset_cylinder_2d", "cylinder_overset", "oscillating_cylinder", "translating_cylinder"}) {
+    Assembly a = load_assembly(case_file(name));
+    ConnectivityEngine engine(a);
+    for (int move = 0; move < 4; ++move) {
+      INFO(name << ", after " << move << " further motions");
+      if (move > 0) move_objects(a, 0.37 * move);
+      const DomainConnectivity d = engine.assemble(grid_transforms(a), move);
+      CHECK(d.orphans.empty());
+      for (const GridReport& g : report_grids(d)) {
+        INFO("grid " << g.name);
+        CHECK(g.chained == 0);
+      }
+    }
   }
 }
 
