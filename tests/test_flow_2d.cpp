@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "grids_2d.hpp"
+#include "shared/config_schema.hpp"
+#include "shared/grid_generators/grid_generators.hpp"
 #include "solver/flow/incompressible_flow.hpp"
 #include "solver/flow/wall_forces.hpp"
 #include "solver/mesh/dual_mesh.hpp"
@@ -490,6 +492,30 @@ TEST_CASE("a closed square's wall pressure converges at second order with the ne
   CHECK(quadratic.order > 1.6);
   CHECK(quadratic.fine < 0.2 * without.fine);
   CHECK(quadratic.fine < 1.05 * with.fine);
+}
+
+// The continuity residual the progress line logs is that of the rows the pressure equation
+// solved: on an O-grid with a far field, near-wall rows and the quadratic face fluxes (the
+// defaults) it once left out the wall rows' own version of the quadratic part and logged 0.19
+// per unit volume at the front stagnation point, where the solved row held to 1e-10 (the solution
+// was not affected).
+TEST_CASE("the logged continuity residual is the solved rows' at a cylinder's wall", "[flow2d]") {
+  const config::Section grid = config::check("kind: cylinder_ogrid\nradius: 0.5\nouter_radius: 8\nni: 25\nnj: 49\nnk: 1\nwall_spacing: 0.03\n",
+                                             "test.yaml", generate_section_spec(), ".");
+  const DualMesh2d mesh(generate_grid(grid, "cylinder").at(0));
+  std::vector<BoundaryCondition2d> bc(static_cast<std::size_t>(mesh.patch_count()), BoundaryCondition2d::wall());
+  bc[static_cast<std::size_t>(DualMesh2d::patch(0, Side::IMax))] = BoundaryCondition2d::far_field(Eigen::Vector2d(1, 0));
+  FlowOptions o;
+  o.reynolds = 40;
+  o.time_step = 0.1;
+  o.momentum_tolerance = o.pressure_tolerance = 1e-12;
+  IncompressibleFlow2d flow(mesh, bc, o);
+  // What is left is the far field's outflow, taken from the velocity of the last corrector: 5e-5
+  // in the start's transient, 8e-7 at step 40 and falling (0.25 throughout when it was wrong).
+  double largest = 0, last = 0;
+  for (int s = 0; s < 40; ++s) largest = std::max(largest, last = flow.step().divergence);
+  CHECK(largest < 1e-4);
+  CHECK(last < 1e-6);
 }
 
 // unit_tests "[wall_pressure]" (hidden: 17, 33, 65 with and without the correction, with and

@@ -452,6 +452,7 @@ StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& bef
   // the final velocity with them; in a closed domain less its share of the rows' sum, which the
   // pressure equation spreads by volume).
   update_near_wall_correction(vel_);
+  if (quadratic_fluxes_on_) take_quadratic_fluxes_off_wall_rows();
   std::vector<double> balance(n, 0.0);
   for (std::size_t f : local_faces_) {
     balance[mesh_.faces()[f].a] += flux_[f];

@@ -272,6 +272,7 @@ class IncompressibleFlow {
   void update_near_wall_correction(const Components& h);
   void update_quadratic_fluxes();  // quadratic_flux_ from vel_ (FlowOptions::quadratic_face_fluxes)
   void add_quadratic_fluxes(std::vector<double>& predicted);
+  void take_quadratic_fluxes_off_wall_rows();  // from near_wall_correction_: their rows have their own
   template <class Gradient, class FaceExtent, class BoundaryExtent>
   void update_edge_rows_quadratic(const Gradient& gradient_at, const FaceExtent& face_extent, const BoundaryExtent& boundary_extent);
   void keep_smoothing_between_field_points(const std::vector<NodeRole>& role);  // R = 0 at the faces of receptors and holes

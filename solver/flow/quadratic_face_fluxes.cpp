@@ -128,19 +128,27 @@ void IncompressibleFlow<D>::update_edge_rows_quadratic(const Gradient& gradient_
   }
 }
 
-// Adds quadratic_flux_ to the faces' velocity fluxes. A boundary node with a near-wall row
-// (find_near_wall_weights) keeps that row's own version of the edge and first-moment parts along
-// its inner faces, from its boundary gradient: its row does not take the face's (the inside
-// node's does), through near_wall_correction_, which a closed domain spreads with the rest of
-// the boundary's remainder.
+// Adds quadratic_flux_ to the faces' velocity fluxes (and takes it off the near-wall rows).
 template <int D>
 void IncompressibleFlow<D>::add_quadratic_fluxes(std::vector<double>& predicted) {
   update_quadratic_fluxes();
+  for (std::size_t f : local_faces_) predicted[f] += quadratic_flux_[f];
+  take_quadratic_fluxes_off_wall_rows();
+}
+
+// A boundary node with a near-wall row (find_near_wall_weights) keeps that row's own version of
+// the edge and first-moment parts along its inner faces, from its boundary gradient: its row does
+// not take the face's (the inside node's does), through near_wall_correction_, which a closed
+// domain spreads with the rest of the boundary's remainder. After update_near_wall_correction,
+// in the solve and in the step's continuity report alike (the report once left this out: a
+// residual of 0.19 per unit volume at the cylinder's front stagnation point, whose rows held to
+// 1e-10).
+template <int D>
+void IncompressibleFlow<D>::take_quadratic_fluxes_off_wall_rows() {
   std::vector<char> wall_row(mesh_.nodes(), 0);
   for (const NearWall& row : near_wall_) wall_row[row.node] = 1;
   for (std::size_t f : local_faces_) {
     const auto& face = mesh_.faces()[f];
-    predicted[f] += quadratic_flux_[f];
     if (wall_row[face.a]) near_wall_correction_[face.a] -= quadratic_flux_[f];
     if (wall_row[face.b]) near_wall_correction_[face.b] += quadratic_flux_[f];
   }
@@ -149,7 +157,8 @@ void IncompressibleFlow<D>::add_quadratic_fluxes(std::vector<double>& predicted)
 
 #define TOWTANK_QUADRATIC_MEMBERS(D)                               \
   template void IncompressibleFlow<D>::update_quadratic_fluxes(); \
-  template void IncompressibleFlow<D>::add_quadratic_fluxes(std::vector<double>&);
+  template void IncompressibleFlow<D>::add_quadratic_fluxes(std::vector<double>&); \
+  template void IncompressibleFlow<D>::take_quadratic_fluxes_off_wall_rows();
 TOWTANK_QUADRATIC_MEMBERS(2)
 TOWTANK_QUADRATIC_MEMBERS(3)
 #undef TOWTANK_QUADRATIC_MEMBERS
