@@ -602,7 +602,7 @@ plot '$out/h0.08_dt0.02/forces.csv' using 2:7 with linespoints lw 2 title 'near 
      '$out/h0.08_dt0.01/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01', \
      '$out/h0.04_dt0.01/forces.csv' using 2:7 with lines lw 2 title 'near box 0.04, dt 0.01', \
      '$out/h0.08_dt0.01_r2.5/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01, O-grid to r = 2.5', \
-     '$out/h0.08_dt0.01_finer0.3/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01, finer_ratio 0.3'
+     '$out/h0.08_dt0.01_finer0.3/forces.csv' using 2:7 with lines lw 2 title 'near box 0.08, dt 0.01, finer\\_ratio 0.3'
 GP
   echo "plot: $out/translating_cylinder.png"
 }
