@@ -558,7 +558,8 @@ mms_features() { orders_test mms_features "[mms_grid_features]"; }
 # centred moving average over +-0.1 (1.25 near-box cells of travel), rms and largest over t = 2
 # to 2.4. The near box's spacing 0.08 at dt 0.02 and 0.01, spacing 0.04 at dt 0.01, the O-grid
 # to r = 2.5 instead of 1.5 (its fringe in smoother flow), the connectivity's finer_ratio 0.3
-# instead of 0.9 (the O-grid's fringe then takes no receptor donors), and the grids turning about
+# instead of 0.9 (a smaller overlap-minimised region; before the rule against chains of
+# docs/connectivity.md, the one way to keep the O-grid's fringe off receptor donors), and the grids turning about
 # the cylinder's axis at the same wall speed (relative motion without role changes).
 translating_cylinder() {
   local out=validation/translating_cylinder src=cases/translating_cylinder name ni nj dt dof ogrid finer
