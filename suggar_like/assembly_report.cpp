@@ -46,8 +46,8 @@ int fringe_depth(const std::vector<int>& iblank, const std::array<int, 3>& n, in
   return best == std::numeric_limits<int>::max() ? -1 : best - 1;
 }
 
-// The share of a receptor's weight on donor points that are receptors; `chained` when any such
-// point has a weight.
+}  // namespace
+
 double weight_on_receptors(const DomainConnectivity& dci, const Receptor& rc, bool& chained) {
   const std::array<int, 3>& n = dci.dims[std::size_t(rc.donor_grid)];
   const std::vector<int>& donor_iblank = dci.iblank[std::size_t(rc.donor_grid)];
@@ -63,8 +63,6 @@ double weight_on_receptors(const DomainConnectivity& dci, const Receptor& rc, bo
   }
   return share;
 }
-
-}  // namespace
 
 std::vector<GridReport> report_grids(const DomainConnectivity& dci) {
   std::vector<GridReport> out(dci.iblank.size());

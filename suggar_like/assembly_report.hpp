@@ -24,6 +24,9 @@ struct GridReport {
 };
 
 std::vector<GridReport> report_grids(const DomainConnectivity& dci);
+// The share of a receptor's weight on donor points that are receptors; `chained` is set when any
+// such point has a weight.
+double weight_on_receptors(const DomainConnectivity& dci, const Receptor& rc, bool& chained);
 std::string report_table(const std::vector<GridReport>& grids);
 std::string report_json(const DomainConnectivity& dci, const std::vector<GridReport>& grids);
 // The first `max_listed` orphans, one per line: grid, (i, j, k), world coordinates.

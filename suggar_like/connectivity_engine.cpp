@@ -433,14 +433,19 @@ bool ConnectivityEngine::choose_donors(std::size_t g) {
 // interpolated, so the receptor's value lags the field's (a chain; docs/flow-solver.md, known
 // defect 10: at a moving grid's fringe the chains make the force noisy). Corners that are
 // receptors only because a finer grid covers them (overlap minimisation) go back to field points;
-// the next pass moves that grid's receptor band inward past them. Serial: it writes other grids'
-// flags, and the receptors are few.
+// the next pass moves that grid's receptor band inward past them. Only from a donor grid at most
+// kFreedDonorRatio coarser: a much coarser grid's points turned back would compute inside the fine
+// grid, and as that grid moves they change roles a whole lattice plane at once (on
+// cases/translating_sphere, a refinement box of h = 0.1 in a background of 0.4, ratio 64: 43
+// points every eighth step, and drag bumps of 1.5 % against 0.9 % with its chains kept).
+// Serial: it writes other grids' flags, and the receptors are few.
 bool ConnectivityEngine::free_donor_corners(std::size_t g) {
   const GridState& s = *state_[g];
   bool changed = false;
   for (std::size_t n = 0; n < s.status.size(); ++n) {
     if (s.status[n] != kReceptor || s.chosen[n] < 0) continue;
     const Candidate& cand = s.candidates[std::size_t(s.chosen[n])];
+    if (cand.measure > kFreedDonorRatio * s.measure[n]) continue;
     const GridLocator& loc = *locators_[cand.grid];
     const StructuredBlock& hb = loc.block();
     GridState& h = *state_[cand.grid];

@@ -18,7 +18,9 @@
 // 4. Donors: the finest candidate cell without hole corners, cells of field points first. A
 //    receptor a finer grid could serve but no valid cell can is made a field point again; a fringe
 //    point next to a hole without a donor lets the hole grow by one layer (twice at most); what
-//    remains without a donor is an orphan. Steps 3-4 repeat until nothing changes.
+//    remains without a donor is an orphan. A receptor's donor corners that are receptors only by
+//    overlap minimisation go back to field points (kFreedDonorRatio). Steps 3-4 repeat until
+//    nothing changes.
 // 5. Weights: the trilinear weights at the receptor's parametric point in its donor cell.
 //
 // Motions: transforms map stored coordinates to world ones; searches run in each grid's stored
@@ -34,6 +36,12 @@
 #include "suggar_like/grid_locator.hpp"
 
 namespace towtank::connectivity {
+
+// Step 4 frees a receptor's donor cell of corners that are receptors only by overlap minimisation
+// (they go back to field points, so no receptor takes its value from another receptor) when the
+// donor cell is at most this many times the receptor's own (volume; area in a plane): one level of
+// refinement by 2 in 3D. From a much coarser grid the chain stays (docs/flow-solver.md, defect 10).
+inline constexpr double kFreedDonorRatio = 8;
 
 struct GridCounts {
   std::size_t field = 0, receptors = 0, holes = 0, orphans = 0;

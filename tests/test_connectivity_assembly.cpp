@@ -188,23 +188,31 @@ TEST_CASE("every shipped assembly interpolates linear functions exactly, unmoved
 
 // Known defect 10 (docs/flow-solver.md): a receptor whose donor cell has receptor corners (a
 // chain) makes a moving grid's force noisy. Points that overlap minimisation made receptors go
-// back to field points where they would be another receptor's donors, so on these assemblies,
-// each of which had chains before (36, 101, 106 and 106 of the O-grid's 258 receptors, the near
-// boxes 342 and 492), no grid has one, unmoved or moved along a path. (Chains through receptors
-// around a cut hole remain: two bodies whose grids each the other cuts, overset_two_bodies_2d.)
-TEST_CASE("no receptor takes its value from points that overlap minimisation made receptors", "[connectivity]") {
+// back to field points where they would be the donors of a receptor at most kFreedDonorRatio
+// finer, so on these assemblies, each of which had such chains before (36, 101, 106 and 106 of the
+// O-grid's 258 receptors), no receptor has one, unmoved or moved along a path. The near boxes'
+// receptors whose donors are the far box's 25 and 39 times larger cells keep theirs (342 and
+// 492): there the freed points would compute inside a much finer grid. (Chains through receptors
+// around a cut hole remain too: two bodies whose grids each the other cuts, overset_two_bodies_2d.)
+TEST_CASE("no receptor takes its value from points that overlap minimisation made receptors on a grid up to kFreedDonorRatio coarser", "[connectivity]") {
   for (const std::string name : {"overset_cylinder_2d", "cylinder_overset", "oscillating_cylinder", "translating_cylinder"}) {
     Assembly a = load_assembly(case_file(name));
     ConnectivityEngine engine(a);
+    const bool has_far_box = name == "oscillating_cylinder" || name == "translating_cylinder";
     for (int move = 0; move < 4; ++move) {
       INFO(name << ", after " << move << " further motions");
       if (move > 0) move_objects(a, 0.37 * move);
       const DomainConnectivity d = engine.assemble(grid_transforms(a), move);
       CHECK(d.orphans.empty());
-      for (const GridReport& g : report_grids(d)) {
-        INFO("grid " << g.name);
-        CHECK(g.chained == 0);
+      std::size_t chained_near = 0, chained_coarse = 0;
+      for (const Receptor& r : d.receptors) {
+        bool chained = false;
+        weight_on_receptors(d, r, chained);
+        if (!chained) continue;
+        ++(r.size_ratio <= kFreedDonorRatio ? chained_near : chained_coarse);
       }
+      CHECK(chained_near == 0);
+      CHECK((chained_coarse > 0) == has_far_box);
     }
   }
 }
