@@ -195,6 +195,62 @@ TEST_CASE("uniform flow through a moving, rotating overset assembly stays unifor
   CHECK((mesh.block_points(0)[0] - placed.apply(a.grids[0].block.point(0)).head<2>()).norm() < 1e-12);
 }
 
+// The jump of a field point that becomes a receptor (RoleChanges::new_receptor_jump): with linear
+// donors on the patch (squares of side h turned by 0.5), bilinear interpolation reproduces linear
+// fields and interpolates c y^2 with the error c (a_y^2 xi (1 - xi) + b_y^2 eta (1 - eta)), a and
+// b the cell's sides, (xi, eta) the point's place in it. The patch moves along x, so a field of y
+// alone, set before each step, is the same on both grids as they move; the jump is that error's
+// largest value over the points that turned receptors, found here from their place in the patch,
+// not from the connectivity.
+TEST_CASE("the jump of field points that become receptors is the donors' interpolation error", "[moving]") {
+  const Assembly a = moving_patch_assembly();
+  const auto blocks = overset::assembly_blocks(a);
+  DualMesh2d mesh(blocks.blocks, {}, blocks.groups);
+  std::vector<BoundaryCondition2d> bc(8, BoundaryCondition2d::overset());
+  bc[4] = bc[6] = BoundaryCondition2d::inlet({1, 0});
+  bc[5] = bc[7] = BoundaryCondition2d::outlet(0);
+  FlowOptions o;
+  o.reynolds = 100, o.time_step = 0.02;
+  IncompressibleFlow2d flow(mesh, bc, o);
+  Assembly engine_assembly = a;
+  auto backend = overset::make_backend(in_process(), engine_assembly);
+  const auto slide = [](double t) {
+    return std::vector<protocol::ObjectPlacement>{{"patch", RigidTransform::translation_by({0.4 * t, 0, 0})}};
+  };
+  overset::MovingOverset<2> loop(a, blocks.groups, mesh, flow, *backend, slide, DonorOrder::Linear);
+  const double h = 1.0 / 20, turn = 0.5, ay = h * std::sin(turn), by = h * std::cos(turn), c = 0.1;
+  const auto background = [&](std::size_t k) { return mesh.owner_block(k) == 1; };
+  std::size_t new_receptors = 0;
+  for (const bool quadratic : {false, true}) {
+    INFO((quadratic ? "v = (1 + c (y - 1)^2, 0)" : "v = (1 + c (y - 1), 0)"));
+    for (int n = 0; n < 25; ++n) {
+      for (std::size_t k = 0; k < mesh.nodes(); ++k) {
+        const double y = mesh.point(k).y();
+        flow.u()[k] = 1 + c * (quadratic ? (y - 1) * (y - 1) : y - 1);
+        flow.v()[k] = 0;
+      }
+      const std::vector<NodeRole> before = flow.overset().role;
+      const overset::MovingStep s = loop.step();
+      const Eigen::Vector2d centre(1.5 + 0.4 * flow.time(), 1);
+      double expected = 0;
+      std::size_t count = 0;
+      for (std::size_t k = 0; k < mesh.nodes(); ++k) {
+        if (!(before[k] == NodeRole::Field && flow.overset().role[k] == NodeRole::Receptor)) continue;
+        ++count;
+        REQUIRE(background(k));
+        const Eigen::Vector2d d = mesh.point(k) - centre;
+        const double along = (std::cos(turn) * d.x() + std::sin(turn) * d.y() + 0.5) / h, across = (-std::sin(turn) * d.x() + std::cos(turn) * d.y() + 0.5) / h;
+        const double xi = along - std::floor(along), eta = across - std::floor(across);
+        if (quadratic) expected = std::max(expected, c * (ay * ay * xi * (1 - xi) + by * by * eta * (1 - eta)));
+      }
+      CHECK(s.roles.new_receptors == count);
+      CHECK(s.roles.new_receptor_jump == Approx(expected).epsilon(1e-9).margin(1e-13));
+      new_receptors += count;
+    }
+  }
+  CHECK(new_receptors > 20);
+}
+
 namespace {
 
 // The backend it is given, recording the (step, iteration) of each request.

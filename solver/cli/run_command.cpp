@@ -369,7 +369,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
     overset::log_overset(*grid.overset, flow, connectivity->wait_seconds());
     if (root && !a.restart.empty()) truncate_history(r.output / "overset.csv", double(first - 1));
     if (root) overset_csv.open(r.output / "overset.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
-    if (root && a.restart.empty()) overset_csv << "step,time,receptors,holes,uncovered,covered,connectivity_seconds\n";
+    if (root && a.restart.empty()) overset_csv << "step,time,receptors,holes,uncovered,covered,connectivity_seconds,new_receptors,new_receptor_jump\n";
   }
   std::ofstream history;
   if (root) history.open(r.output / "residuals.csv", a.restart.empty() ? std::ios::trunc : std::ios::app);
@@ -431,7 +431,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
         if (!probes.empty()) probes.relocate(flow.overset().count(NodeRole::Hole) ? &flow.overset().role : nullptr);
         if (root)
           overset_csv << n << "," << m.flow.time << "," << m.receptors << "," << m.holes << "," << m.roles.uncovered << "," << m.roles.covered << ","
-                      << m.connectivity_seconds << "\n";
+                      << m.connectivity_seconds << "," << m.roles.new_receptors << "," << m.roles.new_receptor_jump << "\n";
       } else {
         auto t = r.timers.scope("flow step");
         s = flow.step();

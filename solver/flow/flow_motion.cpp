@@ -4,6 +4,7 @@
 // (assemble_momentum), the moving walls in flow_boundaries.cpp.
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "shared/error.hpp"
@@ -87,15 +88,34 @@ void IncompressibleFlow<D>::move_grids(std::vector<GridVelocity> per_block, std:
     return;
   }
   role_changes_ = {};
+  std::vector<std::size_t> new_receptors;
   for (std::size_t k = 0; k < mesh_.nodes(); ++k) {
     const bool was = overset_.role[k] == NodeRole::Hole, is = connectivity->role[k] == NodeRole::Hole;
     role_changes_.uncovered += was && !is;
     role_changes_.covered += !was && is;
+    if (overset_.role[k] == NodeRole::Field && connectivity->role[k] == NodeRole::Receptor) {
+      ++role_changes_.new_receptors;
+      if (part_->owns(k)) new_receptors.push_back(k);
+    }
   }
   set_overset(std::move(*connectivity));
+  measure_new_receptor_jump(new_receptors);
   // Before the first step the receptors take their donors' values where the grids start (after
   // that, a step's receptor rows give them; see step()).
   if (steps_ == 0 && block_motion_.empty()) interpolate_receptors(vel_);
+}
+
+// RoleChanges::new_receptor_jump: the velocity the receptor rows will impose at the points that
+// were field points a step ago, against the velocity they had (collective).
+template <int D>
+void IncompressibleFlow<D>::measure_new_receptor_jump(const std::vector<std::size_t>& owned_new_receptors) {
+  Components interpolated = vel_;
+  interpolate_receptors(interpolated);
+  double jump = 0;
+  for (std::size_t k : owned_new_receptors)
+    for (int c = 0; c < D; ++c) jump = std::max(jump, std::abs(interpolated[c][k] - vel_[c][k]));
+  MPI_Allreduce(MPI_IN_PLACE, &jump, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  role_changes_.new_receptor_jump = jump;
 }
 
 // Eq. (56): lap(phi) = 0 at the hole points, for each velocity component and the pressure,
@@ -151,7 +171,8 @@ void IncompressibleFlow<D>::fill_holes() {
   template IncompressibleFlow<D>::Vector IncompressibleFlow<D>::grid_velocity_at(std::size_t) const;               \
   template void IncompressibleFlow<D>::refresh_geometry();                                                          \
   template void IncompressibleFlow<D>::move_grids(std::vector<GridVelocity>, std::optional<OversetNodes>);         \
-  template void IncompressibleFlow<D>::fill_holes();
+  template void IncompressibleFlow<D>::fill_holes();                                                                \
+  template void IncompressibleFlow<D>::measure_new_receptor_jump(const std::vector<std::size_t>&);
 TOWTANK_MOTION_MEMBERS(2)
 TOWTANK_MOTION_MEMBERS(3)
 #undef TOWTANK_MOTION_MEMBERS

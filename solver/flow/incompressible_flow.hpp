@@ -177,6 +177,12 @@ struct StepReport {
 struct RoleChanges {
   std::size_t uncovered = 0;  // hole -> field or receptor: they start from the Laplace fill's values
   std::size_t covered = 0;    // field or receptor -> hole
+  // Field points that became receptors: the step's receptor rows replace their own velocity by
+  // their donors' interpolated one at once, so they jump by the grids' disagreement there (known
+  // defect 10 of docs/flow-solver.md). The largest such jump, max over components of
+  // |sum_d w_d v_d - v| with the last step's velocity.
+  std::size_t new_receptors = 0;
+  double new_receptor_jump = 0;
 };
 
 template <int D>
@@ -297,6 +303,7 @@ class IncompressibleFlow {
   double grid_flux_b(std::size_t e) const { return grid_flux_b_.empty() ? 0.0 : grid_flux_b_[e]; }
   void refresh_geometry();  // after the mesh moved: the copies of its geometry
   void fill_holes();        // Eq. (56) at the hole points, every variable (collective)
+  void measure_new_receptor_jump(const std::vector<std::size_t>& owned_new_receptors);  // collective
   void check_finite(int outer) const;
   void set_time_steps();  // dt_ (FlowOptions::local_viscous_number)
   // (name, field) of everything save() writes, for a const or a mutable solver.

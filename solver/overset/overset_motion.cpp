@@ -1,5 +1,6 @@
 #include "solver/overset/overset_motion.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace towtank::overset {
@@ -65,6 +66,8 @@ std::vector<RigidTransform> MovingOverset<D>::move_to(double t, const std::vecto
   flow_.move_grids(std::move(velocity), overset_nodes(mesh_, dci, assembly_.source, assembly_.accept_orphans, donors_));
   out.roles.uncovered += flow_.role_changes().uncovered;
   out.roles.covered += flow_.role_changes().covered;
+  out.roles.new_receptors += flow_.role_changes().new_receptors;
+  out.roles.new_receptor_jump = std::max(out.roles.new_receptor_jump, flow_.role_changes().new_receptor_jump);
   return now;
 }
 
