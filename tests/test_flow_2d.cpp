@@ -375,6 +375,69 @@ TEST_CASE("on a skewed grid two outer iterations are second order in time", "[fl
 
 namespace {
 
+// The pressure after `steps` steps of dt of the manufactured flow above, less its mean (the closed
+// square's level is free), and the correctors the steps took.
+std::pair<std::vector<double>, int> unsteady_pressure(const DualMesh2d& mesh, double dt, int steps, FlowOptions o) {
+  const Unsteady m{1.0 / o.reynolds};
+  o.time_step = dt;
+  IncompressibleFlow2d flow(mesh, std::vector<BoundaryCondition2d>(4), o);
+  flow.set_source([m](const Eigen::Vector2d& x, double t) { return m.source(x, t); });
+  for (std::size_t n = 0; n < mesh.nodes(); ++n) {
+    const Eigen::Vector2d v = Unsteady::v0(mesh.point(n));
+    flow.u()[n] = v.x(), flow.v()[n] = v.y();
+  }
+  int correctors = 0;
+  for (int s = 0; s < steps; ++s) correctors += flow.step().correctors;
+  std::vector<double> p(flow.p().begin(), flow.p().end());
+  double mean = 0;
+  for (double x : p) mean += x / double(p.size());
+  for (double& x : p) x -= mean;
+  return {p, correctors};
+}
+
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t n = 0; n < a.size(); ++n) d = std::max(d, std::abs(a[n] - b[n]));
+  return d;
+}
+
+}  // namespace
+
+// Known defect 11 (docs/flow-solver.md): the correctors stop on the velocity's change, so the
+// pressure keeps what the last ones would still have changed, and it differs with their count.
+// With FlowOptions::corrector_pressure_tolerance they also wait for the pressure to settle (to
+// 1e-4 of |v|^2 here). Measured 2026-12-25, the largest difference from 20 correctors a step after
+// 40 steps: velocity rule 4.8e-4 at dt 0.005 and 5.8e-5 at dt 0.00125 (two correctors every
+// step), with the pressure rule 1.2e-4 and 3.8e-6 (126 and 86 correctors in all).
+TEST_CASE("a tolerance on the correctors' pressure change makes the pressure independent of their count", "[flow2d][time]") {
+  const DualMesh2d mesh(square(33));
+  FlowOptions o;
+  o.reynolds = 10;
+  const int steps = 40;
+  const double largest_v2 = M_PI * M_PI;  // |v0|^2 <= pi^2
+  std::vector<double> off_velocity_rule, off_pressure_rule;
+  for (const double dt : {0.005, 0.00125}) {
+    FlowOptions many = o, pressure_rule = o;
+    many.correctors = many.max_correctors = 20;
+    pressure_rule.corrector_pressure_tolerance = 1e-4;
+    const auto [reference, reference_count] = unsteady_pressure(mesh, dt, steps, many);
+    const auto [velocity_only, velocity_count] = unsteady_pressure(mesh, dt, steps, o);
+    const auto [settled, settled_count] = unsteady_pressure(mesh, dt, steps, pressure_rule);
+    CHECK(settled_count > velocity_count);
+    off_velocity_rule.push_back(largest_difference(velocity_only, reference));
+    off_pressure_rule.push_back(largest_difference(settled, reference));
+    UNSCOPED_INFO("dt " << dt << ": pressure off the 20-corrector run's: velocity rule " << off_velocity_rule.back() << " (" << velocity_count
+                        << " correctors), with the pressure rule " << off_pressure_rule.back() << " (" << settled_count << ")");
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(off_pressure_rule[i] < 1e-4 * largest_v2);
+    CHECK(off_pressure_rule[i] < 0.5 * off_velocity_rule[i]);
+  }
+  CHECK(off_pressure_rule[1] < 0.1 * off_velocity_rule[1]);
+}
+
+namespace {
+
 // Largest velocity differences between the runs at dt = 0.04 / 2^i (i = 0 ... 5) on one grid.
 std::vector<double> differences_to_small_steps(const DualMesh2d& mesh, FlowOptions o) {
   o.reynolds = 10;

@@ -143,6 +143,10 @@ config::SectionSpec solver_spec() {
                 .at_least(1).at_most(50).with_default(8LL),
             real("corrector_tolerance", "largest velocity change of a correction, relative to the largest velocity, that ends the corrections")
                 .above(0).at_most(1).with_default(1e-3),
+            real("corrector_pressure_tolerance",
+                 "... and (when above 0) largest spread of a correction's pressure change, relative to the largest |v|^2, that ends them; "
+                 "keeps the count from varying where the force would jump with it (time-accurate runs at small steps; 0: velocity only)")
+                .at_least(0).at_most(1).with_default(0.0),
             integer("outer_iterations", "momentum re-assemblies per step (nonlinear iterations)").at_least(1).at_most(50).with_default(1LL),
             integer("nonorthogonal_sweeps",
                     "momentum predictor solves per outer iteration on a non-orthogonal grid, each after the first with the non-orthogonal "
@@ -294,6 +298,7 @@ FlowOptions flow_options(const config::Section& c) {
   o.correctors = static_cast<int>(s.get_int("correctors"));
   o.max_correctors = std::max(o.correctors, static_cast<int>(s.get_int("max_correctors")));
   o.corrector_tolerance = s.get_real("corrector_tolerance");
+  o.corrector_pressure_tolerance = s.get_real("corrector_pressure_tolerance");
   o.outer_iterations = static_cast<int>(s.get_int("outer_iterations"));
   o.nonorthogonal_sweeps = static_cast<int>(s.get_int("nonorthogonal_sweeps"));
   o.nonorthogonal_in_correctors = s.get_bool("nonorthogonal_in_correctors");

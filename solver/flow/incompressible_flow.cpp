@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "shared/error.hpp"
@@ -353,6 +354,20 @@ void IncompressibleFlow<D>::check_finite(int outer) const {
   }
 }
 
+// max(p - p_before) - min(p - p_before) over the owned nodes that are not holes (FlowOptions::
+// corrector_pressure_tolerance): a uniform shift of the pressure does not count.
+template <int D>
+double IncompressibleFlow<D>::pressure_change_spread(const std::vector<double>& p_before) const {
+  const std::size_t lo = part_->first();
+  double highest = -std::numeric_limits<double>::infinity(), lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = lo; k < part_->last(); ++k)
+    if (overset_.role[k] != NodeRole::Hole) {
+      const double change = p_[k] - p_before[k - lo];
+      highest = std::max(highest, change), lowest = std::min(lowest, change);
+    }
+  return part_->max(highest) + part_->max(-lowest);
+}
+
 template <int D>
 double IncompressibleFlow<D>::largest_change(const Components& before, std::size_t offset, bool per_time) const {
   double change = 0;
@@ -421,13 +436,16 @@ StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& bef
     for (int c = 0; c < opt_.max_correctors; ++c) {
       Components before;
       for (std::size_t q = 0; q < D; ++q) before[q] = owned_part(vel_[q]);
+      const std::vector<double> p_before = opt_.corrector_pressure_tolerance > 0 ? owned_part(p_) : std::vector<double>{};
       if (opt_.nonorthogonal_in_correctors && nonorthogonal_) update_nonorthogonal(m);  // H(v) of the latest v
       report.pressure_iterations += correct_pressure(m, c == 0);
       ++report.correctors;
       if (c + 1 < opt_.correctors) continue;
       double size = 0;
       for (std::size_t k = lo; k < hi; ++k) size = std::max(size, magnitude<D>([&](std::size_t q) { return vel_[q][k]; }));
-      if (largest_change(before, lo, false) <= opt_.corrector_tolerance * part_->max(size)) break;
+      size = part_->max(size);
+      const bool velocity_settled = largest_change(before, lo, false) <= opt_.corrector_tolerance * size;
+      if (velocity_settled && (p_before.empty() || pressure_change_spread(p_before) <= opt_.corrector_pressure_tolerance * size * size)) break;
     }
     check_finite(outer);
   }

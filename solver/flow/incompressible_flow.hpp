@@ -114,6 +114,12 @@ struct FlowOptions {
   int correctors = 2;          // PISO pressure corrections per step, at least
   int max_correctors = 8;      // ... and at most, while a corrector still changes the velocity
   double corrector_tolerance = 1e-3;  // by more than this fraction of its largest value
+  // ... or (when > 0) changes the pressure by more than this fraction of the largest |v|^2: its
+  // spread max(dp) - min(dp), so that a shift of a closed domain's level does not count. The force
+  // follows the pressure, and a correction's pressure change is about its velocity change times
+  // h / dt: a tolerance on the velocity alone lets the count vary where the force then jumps
+  // (docs/flow-solver.md, known defect 11).
+  double corrector_pressure_tolerance = 0;
   int outer_iterations = 1;    // momentum re-assemblies per step (nonlinear loop)
   // Momentum predictor solves per outer iteration on a non-orthogonal mesh: each after the first
   // takes the non-orthogonal diffusion from the velocity of the one before (from v^n alone it is
@@ -311,6 +317,7 @@ class IncompressibleFlow {
   static auto checkpoint_fields(Self& self);
   // max over owned nodes (all ranks) but holes of |v - before|, divided by the node's time step if
   // `per_time`; before holds nodes from `offset` on.
+  double pressure_change_spread(const std::vector<double>& p_before) const;  // collective
   double largest_change(const Components& before, std::size_t offset, bool per_time) const;  // outer < 0: the state a step starts from (collective)
   // The first node over all ranks (owned ones only) where `bad` holds, and its value there:
   // nodes() when none (collective).
