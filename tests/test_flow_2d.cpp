@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 #include <tuple>
 #include <cstdlib>
 #include <filesystem>
@@ -293,16 +294,23 @@ struct Unsteady {
   }
 };
 
-// Velocity at t_end from the exact field at t = 0, with time step dt.
-std::vector<Eigen::Vector2d> unsteady_run(const DualMesh2d& mesh, double dt, double t_end, FlowOptions o) {
+// The manufactured flow's solver with time step dt, at the exact field of t = 0.
+std::unique_ptr<IncompressibleFlow2d> unsteady_flow(const DualMesh2d& mesh, double dt, FlowOptions o) {
   const Unsteady m{1.0 / o.reynolds};
   o.time_step = dt;
-  IncompressibleFlow2d flow(mesh, std::vector<BoundaryCondition2d>(4), o);
-  flow.set_source([m](const Eigen::Vector2d& x, double t) { return m.source(x, t); });
+  auto flow = std::make_unique<IncompressibleFlow2d>(mesh, std::vector<BoundaryCondition2d>(4), o);
+  flow->set_source([m](const Eigen::Vector2d& x, double t) { return m.source(x, t); });
   for (std::size_t n = 0; n < mesh.nodes(); ++n) {
     const Eigen::Vector2d v = Unsteady::v0(mesh.point(n));
-    flow.u()[n] = v.x(), flow.v()[n] = v.y();
+    flow->u()[n] = v.x(), flow->v()[n] = v.y();
   }
+  return flow;
+}
+
+// Velocity at t_end from the exact field at t = 0, with time step dt.
+std::vector<Eigen::Vector2d> unsteady_run(const DualMesh2d& mesh, double dt, double t_end, FlowOptions o) {
+  const auto flow_at_start = unsteady_flow(mesh, dt, o);
+  IncompressibleFlow2d& flow = *flow_at_start;
   const long steps = std::lround(t_end / dt);
   for (long s = 0; s < steps; ++s) flow.step();
   std::vector<Eigen::Vector2d> v;
@@ -378,14 +386,8 @@ namespace {
 // The pressure after `steps` steps of dt of the manufactured flow above, less its mean (the closed
 // square's level is free), and the correctors the steps took.
 std::pair<std::vector<double>, int> unsteady_pressure(const DualMesh2d& mesh, double dt, int steps, FlowOptions o) {
-  const Unsteady m{1.0 / o.reynolds};
-  o.time_step = dt;
-  IncompressibleFlow2d flow(mesh, std::vector<BoundaryCondition2d>(4), o);
-  flow.set_source([m](const Eigen::Vector2d& x, double t) { return m.source(x, t); });
-  for (std::size_t n = 0; n < mesh.nodes(); ++n) {
-    const Eigen::Vector2d v = Unsteady::v0(mesh.point(n));
-    flow.u()[n] = v.x(), flow.v()[n] = v.y();
-  }
+  const auto flow_at_start = unsteady_flow(mesh, dt, o);
+  IncompressibleFlow2d& flow = *flow_at_start;
   int correctors = 0;
   for (int s = 0; s < steps; ++s) correctors += flow.step().correctors;
   std::vector<double> p(flow.p().begin(), flow.p().end());
