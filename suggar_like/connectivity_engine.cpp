@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <numeric>
@@ -52,6 +53,7 @@ struct ConnectivityEngine::GridState {
   std::vector<std::int32_t> chosen;  // per point: index into candidates, -1 none
   std::vector<int> search_order;     // other grids, finest first
   std::vector<float> measure;        // each point's own cell measure (it never changes: motions are rigid)
+  std::vector<std::uint8_t> near_hole;  // set_statuses' scratch: 1 where a hole's stencil reaches
 };
 
 std::size_t AssemblyStats::receptors() const {
@@ -346,22 +348,34 @@ void ConnectivityEngine::set_statuses(std::size_t g) {
     else
       s.status[n] = kField;
   }
-  // Field points whose stencil reaches a hole become receptors (converting them makes no holes,
-  // so the sweep can work in place); then receptors whose stencil reaches no field point are holes.
-  // In parallel over k: the first sweep reads only holes and writes no hole, the second reads only
-  // field points and changes none.
+  // Field points whose stencil reaches a hole become receptors; then receptors whose stencil
+  // reaches no field point are holes. The stencil is symmetric, so the holes, far fewer than the
+  // field points, mark their stencils (in parallel over k: each mark is the same 1, stored
+  // atomically) and the marked field points convert. A seam's last line j = nj - 1 is its first
+  // line's copy: no stencil wraps onto it, so it takes the first line's marks and marks nothing.
   const int nk = b.nk();
+  s.near_hole.assign(np, 0);
 #pragma omp parallel for schedule(dynamic, 1)
   for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < b.nj(); ++j)
+    for (int j = 0; j < b.nj() - (periodic ? 1 : 0); ++j)
       for (int i = 0; i < b.ni(); ++i) {
-        const std::size_t n = b.index(i, j, k);
-        if (s.status[n] != kField) continue;
-        if (any_in_stencil(b, periodic, i, j, k, [&](std::size_t q) { return s.status[q] == kHole; })) {
-          s.status[n] = kReceptor;
-          s.flags[n] |= kHoleFringe;
-        }
+        if (s.status[b.index(i, j, k)] != kHole) continue;
+        any_in_stencil(b, periodic, i, j, k, [&](std::size_t q) {
+          std::atomic_ref<std::uint8_t>(s.near_hole[q]).store(1, std::memory_order_relaxed);
+          return false;  // every neighbour
+        });
       }
+  if (periodic)
+    for (int k = 0; k < nk; ++k)
+      for (int i = 0; i < b.ni(); ++i) s.near_hole[b.index(i, b.nj() - 1, k)] = s.near_hole[b.index(i, 0, k)];
+  const std::int64_t points = std::int64_t(np);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t p = 0; p < points; ++p) {
+    const std::size_t n = std::size_t(p);
+    if (s.status[n] != kField || !s.near_hole[n]) continue;
+    s.status[n] = kReceptor;
+    s.flags[n] |= kHoleFringe;
+  }
 #pragma omp parallel for schedule(dynamic, 1)
   for (int k = 0; k < nk; ++k)
     for (int j = 0; j < b.nj(); ++j)
