@@ -54,6 +54,7 @@ target_sources(towtank_solver PRIVATE
   flow/wall_forces.cpp
   flow/point_probes.cpp
   flow/flow_case.cpp
+  flow/corrector_count_watch.cpp
   overset/overset_case.cpp
   overset/overset_motion.cpp
   overset/object_motion.cpp

@@ -17,6 +17,7 @@ add_executable(unit_tests
   test_propeller.cpp
   test_hdf5_checkpoint.cpp
   test_flow_2d.cpp
+  test_corrector_count_watch.cpp
   test_flow_2d_mms.cpp
   test_flow_multiblock.cpp
   test_flow_mpi.cpp

@@ -20,6 +20,7 @@
 #include "shared/vtk_writer.hpp"
 #include "solver/cli/plot.hpp"
 #include "solver/cli/run_context.hpp"
+#include "solver/flow/corrector_count_watch.hpp"
 #include "solver/flow/flow_case.hpp"
 #include "solver/flow/incompressible_flow.hpp"
 #include "solver/flow/point_probes.hpp"
@@ -413,6 +414,9 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto start = std::chrono::steady_clock::now();
+  // Known defect 11: a time-accurate run whose corrector count keeps changing is told so at its end.
+  const bool watch_correctors = steady <= 0 && flow_options(c).corrector_pressure_tolerance <= 0;
+  CorrectorCountWatch correctors(corrector_warm_up_step(steps));
   long n = 0, last_checkpoint = a.restart.empty() ? 0 : first - 1;
   try {
     for (n = first; n <= steps; ++n) {
@@ -442,6 +446,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
       std::snprintf(line, sizeof line, "%ld,%.17g,%.6e,%.6e,%.4g,%d,%d,%d\n", n, s.time, s.velocity_change, s.divergence, cfl, s.momentum_iterations,
                     s.pressure_iterations, s.correctors);
       history << line;
+      correctors.record(n, s.correctors);
       if (forces_csv.is_open()) {  // rank 0
         std::array<const std::vector<double>*, D> velocity;
         for (int k = 0; k < D; ++k) velocity[static_cast<std::size_t>(k)] = &flow.velocity(k);
@@ -497,6 +502,7 @@ int run_on(const RunArgs& a, RunContext& r, CaseBlocks& grid) {
     return 1;
   }
   history.close();
+  if (const auto advice = correctors.advice(a.case_file); watch_correctors && root && advice) spdlog::warn("{}", *advice);
   if (connectivity) {
     connectivity->shutdown();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() + connectivity->wait_seconds();
