@@ -22,7 +22,7 @@
 #   scripts/validate.sh cylinder      unbounded cylinder on three O-grids, Re 40 (steady), vs Wu & Shu (2009),
 #                                     far field at 20 D as their domain (RADIUS=50: at 50 D)
 #   scripts/validate.sh cylinder_shedding   the same at Re 100 (vortex shedding), far field at 50 D (RADIUS=25: 25 D; RE=200: at Re 200)
-#   scripts/validate.sh dfg_2d3       DFG 2D-3 (inflow 1.5 sin(pi t / 8): a case-file function) on two grids
+#   scripts/validate.sh dfg_2d3       DFG 2D-3 (inflow 1.5 sin(pi t / 8): a case-file function) on three grids (g3 about an hour)
 #   scripts/validate.sh sphere        sphere in a uniform stream, Re 100 (3D, steady), on three six-block
 #                                     cube-sphere grids, far field at 10 D, vs Johnson & Patel (1999)
 #   scripts/validate.sh mms3d         the 3D manufactured solution on the warped cube, 17^3 -> 33^3
@@ -94,7 +94,8 @@ three_grids() {
     sed "s|^    generate: .*|    generate: {$generate}|" "$case_file" >"$out/g$level/case.yaml"
     [ ${#steps[@]} -eq 0 ] || sed -i "s|^  step: .*|  step: ${steps[$((level - 1))]}|" "$out/g$level/case.yaml"
     echo "== $(basename "$(dirname "$case_file")") grid $level: $generate"
-    [ "${REUSE:-0}" = 1 ] || "$towtank" run "$out/g$level/case.yaml" --output "$out/g$level" | grep -E "steady|step .* t |grid" | tail -n 3
+    # shellcheck disable=SC2086  # LAUNCH is a command line
+    [ "${REUSE:-0}" = 1 ] || ${LAUNCH:-} "$towtank" run "$out/g$level/case.yaml" --output "$out/g$level" | grep -E "steady|step .* t |grid|corrector count" | tail -n 4
   done
 }
 
@@ -426,28 +427,32 @@ dfg_2d3() {
   local out=validation/dfg_2d3
   three_grids cases/dfg_2d3/case.yaml "$out" \
     "kind: dfg_channel, quarter: 16, radial: 13, wall_spacing: 0.02, wake: 49" \
-    "kind: dfg_channel, quarter: 32, radial: 25, wall_spacing: 0.01, wake: 97"
-  for g in 1 2; do /usr/bin/python3 scripts/cylinder_figures.py pulse "$out/g$g" --scale 10 >"$out/g$g/figures.txt"; done
+    "kind: dfg_channel, quarter: 32, radial: 25, wall_spacing: 0.01, wake: 97" \
+    "kind: dfg_channel, quarter: 64, radial: 49, wall_spacing: 0.005, wake: 193"
+  for g in 1 2 3; do /usr/bin/python3 scripts/cylinder_figures.py pulse "$out/g$g" --scale 10 >"$out/g$g/figures.txt"; done
   {
-    echo "# DFG 2D-3, inflow 1.5 sin(pi t_s / 8); grids g1 g2 (quarter 16, 32); times in seconds (t_s = t / 10)"
+    echo "# DFG 2D-3, inflow 1.5 sin(pi t_s / 8); grids g1 g2 g3 (quarter 16, 32, 64; dt 0.01 on all); times in seconds (t_s = t / 10)"
     for key in c_D_max t_c_D_max c_L_max t_c_L_max delta_p_end; do
-      echo "$key: $(figure "$out/g1/figures.txt" $key) $(figure "$out/g2/figures.txt" $key)"
+      echo "$key: $(figure "$out/g1/figures.txt" $key) $(figure "$out/g2/figures.txt" $key) $(figure "$out/g3/figures.txt" $key)"
     done
-    versus "c_D max" "$(figure "$out/g2/figures.txt" c_D_max)" 2.950921575
-    versus "t(c_D max)" "$(figure "$out/g2/figures.txt" t_c_D_max)" 3.93625
+    echo "# order, extrapolated value, GCI of the fine grid"
+    for key in c_D_max c_L_max delta_p_end; do converge "$out" "$key"; done
+    versus "c_D max" "$(figure "$out/g3/figures.txt" c_D_max)" 2.950921575
+    versus "t(c_D max)" "$(figure "$out/g3/figures.txt" t_c_D_max)" 3.93625
+    versus "c_L max" "$(figure "$out/g3/figures.txt" c_L_max)" 0.47795
   } | tee "$out/summary.txt"
   gnuplot <<GP
 set terminal pngcairo size 1100,450
 set output '$out/dfg_2d3.png'
 set datafile separator ','
-set multiplot layout 1,2 title 'DFG 2D-3 (inflow 1.5 sin(pi t / 8)), five point-matched blocks: towtank on two grids'
+set multiplot layout 1,2 title 'DFG 2D-3 (inflow 1.5 sin(pi t / 8)), five point-matched blocks: towtank on three grids'
 set grid
 set xlabel 't (s)'; set ylabel 'c_D'
 set arrow from 3.93625, graph 0 to 3.93625, graph 1 nohead dt 2
-plot for [g=1:2] '$out/g'.g.'/forces.csv' using (\$2 / 10):7 with lines lw 2 title 'grid '.g, 2.950921575 with lines dt 2 title 'reference max 2.9509'
+plot for [g=1:3] '$out/g'.g.'/forces.csv' using (\$2 / 10):7 with lines lw 2 title 'grid '.g, 2.950921575 with lines dt 2 title 'reference max 2.9509'
 unset arrow
 set ylabel 'c_L'
-plot for [g=1:2] '$out/g'.g.'/forces.csv' using (\$2 / 10):8 with lines lw 2 title 'grid '.g
+plot for [g=1:3] '$out/g'.g.'/forces.csv' using (\$2 / 10):8 with lines lw 2 title 'grid '.g
 unset multiplot
 GP
   echo "plot: $out/dfg_2d3.png"
