@@ -1,10 +1,11 @@
 // The end-of-run warning about a corrector count that keeps changing (known defect 11).
 #include <catch2/catch.hpp>
 
+#include "solver/case_schema.hpp"
 #include "solver/flow/corrector_count_watch.hpp"
+#include "solver/flow/flow_case.hpp"
 
-using towtank::CorrectorCountWatch;
-using towtank::corrector_warm_up_step;
+using namespace towtank;
 
 TEST_CASE("the warm-up of the corrector count is 20 steps or 5 % of the run", "[correctors]") {
   CHECK(corrector_warm_up_step(250) == 20);
@@ -61,4 +62,21 @@ TEST_CASE("a restarted run counts its changes from its first step on", "[correct
   watch.record(302, 2);
   CHECK(watch.changes() == 1);
   CHECK(watch.first_changes() == std::vector<long>{302});
+}
+
+namespace {
+
+FlowOptions options_of(const std::string& solver_lines) {
+  const std::string yaml = "case: {name: demo}\ngrids:\n  - {name: g, generate: {kind: box, x_min: 0, x_max: 1, ni: 5, y_min: 0, y_max: 1, nj: 5, nk: 1}}\nflow: {reynolds: 100}\n"
+                           "solver:\n" + solver_lines;
+  return flow_options(config::check(yaml, "case.yaml", case_schema(), "/cases/demo"));
+}
+
+}  // namespace
+
+TEST_CASE("the pressure rule is on in time-accurate runs and off in steady ones unless set", "[correctors]") {
+  CHECK(options_of("  progress_every: 10\n").corrector_pressure_tolerance == kTimeAccurateCorrectorPressureTolerance);
+  CHECK(options_of("  steady_tolerance: 1.0e-6\n").corrector_pressure_tolerance == 0.0);
+  CHECK(options_of("  corrector_pressure_tolerance: 0\n").corrector_pressure_tolerance == 0.0);
+  CHECK(options_of("  steady_tolerance: 1.0e-6\n  corrector_pressure_tolerance: 3.0e-2\n").corrector_pressure_tolerance == 3e-2);
 }

@@ -25,7 +25,7 @@ std::optional<std::string> CorrectorCountWatch::advice(const std::string& case_f
   for (std::size_t k = 0; k < first_changes_.size(); ++k) out << (k ? ", " : " ") << first_changes_[k];
   out << " of residuals.csv): each change gives the forces a one-step outlier (docs/flow-solver.md, known defect 11). For a smooth force history set "
          "solver.corrector_pressure_tolerance: 1.0e-2 in "
-      << case_file << " (on the oscillating cylinder 12 to 28 % more time a step)";
+      << case_file << ", or leave the key out (its default; on the oscillating cylinder 12 to 28 % more time a step)";
   return out.str();
 }
 

@@ -145,8 +145,9 @@ config::SectionSpec solver_spec() {
                 .above(0).at_most(1).with_default(1e-3),
             real("corrector_pressure_tolerance",
                  "... and (when above 0) largest spread of a correction's pressure change, relative to the largest |v|^2, that ends them; "
-                 "keeps the count from varying where the force would jump with it (time-accurate runs at small steps; 0: velocity only)")
-                .at_least(0).at_most(1).with_default(0.0),
+                 "keeps the count from varying and two correctors from leaving a lasting force error (0: velocity only). Left out: "
+                 "1e-2 in time-accurate runs, 0 in steady ones (steady_tolerance above 0)")
+                .at_least(0).at_most(1),
             integer("outer_iterations", "momentum re-assemblies per step (nonlinear iterations)").at_least(1).at_most(50).with_default(1LL),
             integer("nonorthogonal_sweeps",
                     "momentum predictor solves per outer iteration on a non-orthogonal grid, each after the first with the non-orthogonal "
@@ -298,7 +299,9 @@ FlowOptions flow_options(const config::Section& c) {
   o.correctors = static_cast<int>(s.get_int("correctors"));
   o.max_correctors = std::max(o.correctors, static_cast<int>(s.get_int("max_correctors")));
   o.corrector_tolerance = s.get_real("corrector_tolerance");
-  o.corrector_pressure_tolerance = s.get_real("corrector_pressure_tolerance");
+  o.corrector_pressure_tolerance = s.has("corrector_pressure_tolerance") ? s.get_real("corrector_pressure_tolerance")
+                                   : s.get_real("steady_tolerance") > 0     ? 0.0
+                                                                            : kTimeAccurateCorrectorPressureTolerance;
   o.outer_iterations = static_cast<int>(s.get_int("outer_iterations"));
   o.nonorthogonal_sweeps = static_cast<int>(s.get_int("nonorthogonal_sweeps"));
   o.nonorthogonal_in_correctors = s.get_bool("nonorthogonal_in_correctors");

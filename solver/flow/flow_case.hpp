@@ -29,4 +29,9 @@ template <int D>
 std::vector<BoundaryCondition<D>> boundary_conditions(const config::Section& c, const DualMesh<D>& mesh, const std::vector<bool>& overset = {});
 FlowOptions flow_options(const config::Section& c);
 
+// solver.corrector_pressure_tolerance when a time-accurate case leaves it out: two correctors
+// leave a force error that lasts and grows with refinement on DFG 2D-3, and a count that changes
+// with the phase gives the forces outliers (docs/flow-solver.md, known defect 11).
+inline constexpr double kTimeAccurateCorrectorPressureTolerance = 1e-2;
+
 }  // namespace towtank
