@@ -438,6 +438,42 @@ TEST_CASE("a tolerance on the correctors' pressure change makes the pressure ind
   CHECK(off_pressure_rule[1] < 0.1 * off_velocity_rule[1]);
 }
 
+// FlowOptions::early_pressure_tolerance: the first of two correctors is never a step's last, so
+// at 1e-4 its pressure solve stops there; the second solves to 1e-8 from it. Continuity holds as
+// tightly at the end of every step, and the pressure after 40 steps is the tight run's to within
+// 1e-6 of |v|^2, for fewer pressure iterations. Measured 2026-12-25: 530 iterations against 745,
+// the largest divergence 3.366e-10 both, the pressures 6.5e-6 apart (two correctors' own error,
+// against 20, is 4.8e-4 in the test above).
+TEST_CASE("a looser pressure solve in the correctors before the last keeps continuity and the pressure", "[flow2d][time]") {
+  const DualMesh2d mesh(square(33));
+  FlowOptions loose, tight;
+  loose.reynolds = tight.reynolds = 10;
+  loose.early_pressure_tolerance = 1e-4;
+  const double dt = 0.005, largest_v2 = M_PI * M_PI;
+  auto run = [&](const FlowOptions& o) {
+    const auto flow = unsteady_flow(mesh, dt, o);
+    int iterations = 0;
+    double divergence = 0;
+    for (int s = 0; s < 40; ++s) {
+      const StepReport r = flow->step();
+      iterations += r.pressure_iterations;
+      divergence = std::max(divergence, r.divergence);
+    }
+    std::vector<double> p(flow->p().begin(), flow->p().end());
+    double mean = 0;
+    for (double x : p) mean += x / double(p.size());
+    for (double& x : p) x -= mean;
+    return std::tuple{p, iterations, divergence};
+  };
+  const auto [p_loose, its_loose, div_loose] = run(loose);
+  const auto [p_tight, its_tight, div_tight] = run(tight);
+  UNSCOPED_INFO("pressure iterations " << its_loose << " against " << its_tight << ", divergence " << div_loose << " against " << div_tight
+                                       << ", pressure difference " << largest_difference(p_loose, p_tight));
+  CHECK(its_loose < its_tight);
+  CHECK(div_loose < 2 * div_tight + 1e-12);
+  CHECK(largest_difference(p_loose, p_tight) < 1e-6 * largest_v2);
+}
+
 namespace {
 
 // Largest velocity differences between the runs at dt = 0.04 / 2^i (i = 0 ... 5) on one grid.

@@ -179,6 +179,11 @@ config::SectionSpec solver_spec() {
                 .with_default(std::string("upwind2")),
             real("momentum_tolerance", "relative residual of the momentum solves").above(0).at_most(0.1).with_default(1e-8),
             real("pressure_tolerance", "relative residual of the pressure solves").above(0).at_most(0.1).with_default(1e-8),
+            real("early_pressure_tolerance",
+                 "... and (when above it) of those of the correctors before the `correctors`-th, never a step's last (OpenFOAM's relTol "
+                 "on p before pFinal): at 1e-4 12 % less time a step on the 128^2 cavity, but MPI ranks then change the answer at ~1e-5 and "
+                 "steady runs stall near |dv/dt| 1e-6 (0: off)")
+                .at_least(0).at_most(0.1).with_default(0.0),
             real("local_time_step",
                  "steady runs: each node's pseudo-time step cut so that nu dt / h^2 is at most this there (h^2 from the node's viscous "
                  "coefficient), large steps on coarse cells and stable ones on fine or skewed cells; needs steady_tolerance (0: one step "
@@ -317,6 +322,7 @@ FlowOptions flow_options(const config::Section& c) {
                               "local_time_step for a time-accurate run");
   o.momentum_tolerance = s.get_real("momentum_tolerance");
   o.pressure_tolerance = s.get_real("pressure_tolerance");
+  o.early_pressure_tolerance = s.get_real("early_pressure_tolerance");
   return o;
 }
 

@@ -438,7 +438,8 @@ StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& bef
       for (std::size_t q = 0; q < D; ++q) before[q] = owned_part(vel_[q]);
       const std::vector<double> p_before = opt_.corrector_pressure_tolerance > 0 ? owned_part(p_) : std::vector<double>{};
       if (opt_.nonorthogonal_in_correctors && nonorthogonal_) update_nonorthogonal(m);  // H(v) of the latest v
-      report.pressure_iterations += correct_pressure(m, c == 0);
+      const bool early = c + 1 < opt_.correctors && opt_.early_pressure_tolerance > 0;
+      report.pressure_iterations += correct_pressure(m, c == 0, early ? std::max(opt_.early_pressure_tolerance, opt_.pressure_tolerance) : opt_.pressure_tolerance);
       ++report.correctors;
       if (c + 1 < opt_.correctors) continue;
       double size = 0;

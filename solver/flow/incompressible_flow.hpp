@@ -168,6 +168,13 @@ struct FlowOptions {
   Convection convection = Convection::Upwind2;
   double momentum_tolerance = 1e-8;
   double pressure_tolerance = 1e-8;
+  // When above pressure_tolerance: the relative residual of the pressure solves of the
+  // correctors before the `correctors`-th, which are never a step's last (OpenFOAM's relTol on p
+  // before pFinal). The last corrector solves to pressure_tolerance from their pressure, so
+  // continuity holds as tightly; at 1e-4 the cavity at 128^2 costs 12 % less a step, but the
+  // answer then depends on the MPI ranks at ~1e-5 (their AMG hierarchies differ), and steady
+  // runs stall at |dv/dt| ~ 1e-6 (docs/performance.md). 0: off.
+  double early_pressure_tolerance = 0;
 };
 
 struct StepReport {
@@ -299,7 +306,7 @@ class IncompressibleFlow {
   Vector wall_gradient(const std::vector<double>& field, std::size_t node) const;  // three-point, at a boundary node
   Momentum assemble_momentum(double c0, double c1, double c2, bool extrapolate);
   static double convecting(double now, double before, bool extrapolate);
-  int correct_pressure(const Momentum& m, bool first);
+  int correct_pressure(const Momentum& m, bool first, double tolerance);
   int balance_closed_overset(const std::vector<double>& predicted, double level_source, bool first);
   double face_d(std::size_t a, std::size_t b) const;
   double boundary_outflow(std::size_t node) const;  // sum of the node's boundary-face fluxes (and its near-wall correction)

@@ -134,7 +134,7 @@ void IncompressibleFlow<D>::build_pressure_pattern() {
 // implicit, so node velocities and face fluxes come from the same pressure operator (lagging
 // any part of it made skewed grids unstable).
 template <int D>
-int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
+int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first, double tolerance) {
   const std::size_t n = mesh_.nodes(), lo = part_->first(), hi = part_->last();
   const auto& faces = mesh_.faces();
   Components h;  // H / a_P of each component
@@ -247,7 +247,9 @@ int IncompressibleFlow<D>::correct_pressure(const Momentum& m, bool first) {
   for (const FixedTerm& ft : fixed_terms_) rhs[ft.row] -= ft.weight * term_value_[ft.term] * p_[ft.node];
   for (const FixedTerm& ft : wall_fixed_terms_) rhs[ft.row] -= ft.weight * wall_term_value_[ft.term] * p_[ft.node];
   std::vector<double> p_own = owned_part(p_);
+  pressure_solver_.set_tolerance(tolerance);
   LinearSolveReport r = solve(pressure_solver_, a, owned_part(rhs), p_own, first, "pressure");
+  pressure_solver_.set_tolerance(opt_.pressure_tolerance);
   set_owned_part(p_, p_own);
   part_->exchange({&p_});
   if (closed_ && !overset_.receptors.empty()) r.iterations += balance_closed_overset(predicted, level_source, first);
@@ -302,7 +304,7 @@ std::vector<double> IncompressibleFlow<D>::velocity_fluxes(const Components& v) 
 
 #define TOWTANK_PRESSURE_MEMBERS(D)                                                          \
   template void IncompressibleFlow<D>::build_pressure_pattern();                             \
-  template int IncompressibleFlow<D>::correct_pressure(const Momentum&, bool);               \
+  template int IncompressibleFlow<D>::correct_pressure(const Momentum&, bool, double);               \
   template std::vector<double> IncompressibleFlow<D>::velocity_fluxes(const Components&) const;
 TOWTANK_PRESSURE_MEMBERS(2)
 TOWTANK_PRESSURE_MEMBERS(3)

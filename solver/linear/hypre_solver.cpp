@@ -152,6 +152,8 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
     HYPRE_BoomerAMGSetPrintLevel(precond_, 0);
   }
   const KrylovApi& k = krylov(options_.method);
+  if (!fresh && tolerance_changed_) k.set_tolerance(solver_, options_.tolerance);
+  tolerance_changed_ = false;
   if (fresh) {
     k.create(comm_, &solver_);
     k.set_tolerance(solver_, options_.tolerance);
@@ -173,6 +175,11 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
   report.relative_residual = residual;
   report.converged = residual <= options_.tolerance * 1.0000001 || iterations == 0;
   return report;
+}
+
+void HypreSolver::set_tolerance(double t) {
+  tolerance_changed_ = tolerance_changed_ || t != options_.tolerance;
+  options_.tolerance = t;
 }
 
 }  // namespace towtank

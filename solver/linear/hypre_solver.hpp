@@ -43,6 +43,8 @@ class HypreSolver {
   const std::string& name() const { return name_; }
   // BoomerAMG's strong threshold from the next solve whose matrix changed on.
   void set_strong_threshold(double t) { options_.strong_threshold = t; }
+  // The relative residual of the solves from the next one on.
+  void set_tolerance(double t);
 
  private:
   void destroy_matrix();
@@ -54,6 +56,7 @@ class HypreSolver {
   HYPRE_Solver solver_ = nullptr;   // Krylov
   HYPRE_Solver precond_ = nullptr;  // BoomerAMG
   std::size_t rows_ = 0;
+  bool tolerance_changed_ = false;  // since the Krylov solver was told
 };
 
 }  // namespace towtank
