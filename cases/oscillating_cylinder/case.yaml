@@ -41,7 +41,7 @@ solver:
   # the PISO correctors go on until a correction changes the pressure by at most 1e-2 of
   # max |v|^2 (as well as the velocity by 1e-3): their count then no longer changes with the
   # phase, and the force has no one-step outliers where it would (docs/flow-solver.md, known
-  # defect 11)
+  # defect 11; the default of time-accurate runs, written out because this case needs it)
   corrector_pressure_tolerance: 1.0e-2
 
 forces: {walls: cylinder.imin, reference_length: 1, moment_centre: [0, 0, 0]}

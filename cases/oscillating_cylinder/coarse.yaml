@@ -40,7 +40,7 @@ solver:
   vtk_every: 25
   # as case.yaml: the PISO correctors go on until a correction changes the pressure by at most
   # 1e-2 of max |v|^2, so that their count does not change with the phase (docs/flow-solver.md,
-  # known defect 11)
+  # known defect 11; the default of time-accurate runs, written out because this case needs it)
   corrector_pressure_tolerance: 1.0e-2
 
 forces: {walls: cylinder.imin, reference_length: 1, moment_centre: [0, 0, 0]}
