@@ -182,7 +182,7 @@ config::SectionSpec solver_spec() {
             real("early_pressure_tolerance",
                  "... and (when above it) of those of the correctors before the `correctors`-th, never a step's last (OpenFOAM's relTol "
                  "on p before pFinal): at 1e-4 12 % less time a step on the 128^2 cavity, but MPI ranks then change the answer at ~1e-5 and "
-                 "steady runs stall near |dv/dt| 1e-6 (0: off)")
+                 "steady runs stall near |dv/dt| 3e-6 (0: off)")
                 .at_least(0).at_most(0.1).with_default(0.0),
             real("local_time_step",
                  "steady runs: each node's pseudo-time step cut so that nu dt / h^2 is at most this there (h^2 from the node's viscous "

@@ -173,7 +173,7 @@ struct FlowOptions {
   // before pFinal). The last corrector solves to pressure_tolerance from their pressure, so
   // continuity holds as tightly; at 1e-4 the cavity at 128^2 costs 12 % less a step, but the
   // answer then depends on the MPI ranks at ~1e-5 (their AMG hierarchies differ), and steady
-  // runs stall at |dv/dt| ~ 1e-6 (docs/performance.md). 0: off.
+  // runs stall at |dv/dt| ~ 3e-6 (docs/performance.md). 0: off.
   double early_pressure_tolerance = 0;
 };
 

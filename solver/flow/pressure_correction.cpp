@@ -304,7 +304,7 @@ std::vector<double> IncompressibleFlow<D>::velocity_fluxes(const Components& v) 
 
 #define TOWTANK_PRESSURE_MEMBERS(D)                                                          \
   template void IncompressibleFlow<D>::build_pressure_pattern();                             \
-  template int IncompressibleFlow<D>::correct_pressure(const Momentum&, bool, double);               \
+  template int IncompressibleFlow<D>::correct_pressure(const Momentum&, bool, double);       \
   template std::vector<double> IncompressibleFlow<D>::velocity_fluxes(const Components&) const;
 TOWTANK_PRESSURE_MEMBERS(2)
 TOWTANK_PRESSURE_MEMBERS(3)
