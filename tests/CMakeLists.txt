@@ -16,6 +16,7 @@ add_executable(unit_tests
   test_waves.cpp
   test_propeller.cpp
   test_hdf5_checkpoint.cpp
+  test_hypre_solver.cpp
   test_flow_2d.cpp
   test_corrector_count_watch.cpp
   test_flow_2d_mms.cpp

@@ -31,6 +31,10 @@ void IncompressibleFlow<D>::set_overset(OversetNodes nodes) {
   // correctors of 500 iterations without converging at 0.5 (and at 0.7), 78 per solve at 0.25;
   // at rest in a stream the later steps took about the same at either.
   if constexpr (D == 3) pressure_solver_.set_strong_threshold(overset_.receptors.empty() ? 0.5 : 0.25);
+  // Receptor rows (interpolation, not diagonally dominant) want the symmetric sweeps: with one
+  // sweep each way the 2D translating cylinder took 17.1 pressure iterations a solve instead of
+  // 8.3, and 35 % more time (docs/performance.md).
+  pressure_solver_.set_smoothing(overset_.receptors.empty() ? HypreSolver::Smoothing::ForwardBackward : HypreSolver::Smoothing::Symmetric);
   setup_equations();
 }
 

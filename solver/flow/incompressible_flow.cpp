@@ -22,11 +22,20 @@ double magnitude(const Component& component) {
 
 // BoomerAMG's strong threshold: 0.25 in 2D, 0.5 in 3D (hypre's advice for 3D; the lid-driven
 // 65^3 cube: 8.87 instead of 11.70 us per point per step, the same iterations and solution).
+// Momentum is preconditioned by one Gauss-Seidel sweep: its few iterations a step did not pay
+// for an AMG set-up a step (the 128^2 cavity: 0.34 s instead of 0.70 s of momentum solves in 50
+// steps; DFG 2D-1 at local pseudo-time steps: 2.3 s instead of 3.7 s in 300). The pressure's
+// V-cycle smooths forward down and backward up (set_overset: symmetrically on overset grids).
 template <int D>
 IncompressibleFlow<D>::IncompressibleFlow(const Mesh& mesh, std::vector<BoundaryCondition<D>> patches, FlowOptions options, MPI_Comm comm)
     : mesh_(mesh), comm_(comm), patches_(std::move(patches)), opt_(options),
-      momentum_solver_("momentum", {HypreSolver::Method::GMRES, options.momentum_tolerance, 200, D == 3 ? 0.5 : 0.25}, comm),
-      pressure_solver_("pressure", {HypreSolver::Method::GMRES, options.pressure_tolerance, 500, D == 3 ? 0.5 : 0.25}, comm) {
+      momentum_solver_("momentum",
+                       {HypreSolver::Method::GMRES, options.momentum_tolerance, 200, D == 3 ? 0.5 : 0.25, HypreSolver::Preconditioner::OneLevel},
+                       comm),
+      pressure_solver_("pressure",
+                       {HypreSolver::Method::GMRES, options.pressure_tolerance, 500, D == 3 ? 0.5 : 0.25, HypreSolver::Preconditioner::Multigrid,
+                        HypreSolver::Smoothing::ForwardBackward},
+                       comm) {
   if (!(opt_.reynolds > 0) || !(opt_.time_step > 0) || opt_.correctors < 1 || opt_.outer_iterations < 1 || opt_.max_correctors < opt_.correctors)
     throw InputError("flow: Reynolds number and time step must be positive, correctors and outer iterations at least 1, max_correctors at least correctors");
   if (patches_.size() != static_cast<std::size_t>(mesh_.patch_count()))

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 namespace towtank {
 namespace {
 
@@ -135,46 +137,64 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
     return {0, r0 / b_norm, true};
   }
 
-  LinearSolveReport report;
-  HYPRE_Int iterations = 0;
-  HYPRE_Real residual = 0;
-  const bool fresh = solver_ == nullptr;
-  if (fresh) {
-    HYPRE_BoomerAMGCreate(&precond_);
-    HYPRE_BoomerAMGSetCoarsenType(precond_, 10);  // HMIS
-    HYPRE_BoomerAMGSetInterpType(precond_, 6);    // ext+i
-    HYPRE_BoomerAMGSetAggNumLevels(precond_, 1);
-    HYPRE_BoomerAMGSetRelaxType(precond_, 6);     // hybrid symmetric Gauss-Seidel
-    HYPRE_BoomerAMGSetNumSweeps(precond_, 1);
-    HYPRE_BoomerAMGSetStrongThreshold(precond_, options_.strong_threshold);
-    HYPRE_BoomerAMGSetTol(precond_, 0.0);
-    HYPRE_BoomerAMGSetMaxIter(precond_, 1);
-    HYPRE_BoomerAMGSetPrintLevel(precond_, 0);
+  auto [iterations, residual] = iterate(parcsr, bp, xp);
+  if (residual > options_.tolerance * 1.0000001 && options_.preconditioner == Preconditioner::OneLevel) {
+    spdlog::warn("the {} solve did not converge in {} iterations with one Gauss-Seidel sweep as preconditioner (relative residual {:.2e}, "
+                 "tolerance {:.1e}): it is done again with the AMG V-cycle, which the {} solves use from now on",
+                 name_, iterations, residual, options_.tolerance, name_);
+    options_.preconditioner = Preconditioner::Multigrid;
+    destroy_solver();
+    const auto [more, final_residual] = iterate(parcsr, bp, xp);
+    iterations += more, residual = final_residual;
   }
+  std::vector<HYPRE_BigInt> rows(x.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = lo + static_cast<HYPRE_BigInt>(r);
+  check(HYPRE_IJVectorGetValues(xv, static_cast<HYPRE_Int>(x.size()), rows.data(), x.data()), name_ + " solution");
+  HYPRE_IJVectorDestroy(bv);
+  HYPRE_IJVectorDestroy(xv);
+  return {iterations, residual, residual <= options_.tolerance * 1.0000001 || iterations == 0};
+}
+
+void HypreSolver::create_preconditioner() {
+  HYPRE_BoomerAMGCreate(&precond_);
+  HYPRE_BoomerAMGSetCoarsenType(precond_, 10);  // HMIS
+  HYPRE_BoomerAMGSetInterpType(precond_, 6);    // ext+i
+  HYPRE_BoomerAMGSetAggNumLevels(precond_, 1);
+  HYPRE_BoomerAMGSetRelaxType(precond_, 6);  // hybrid symmetric Gauss-Seidel (on the coarsest level too)
+  HYPRE_BoomerAMGSetNumSweeps(precond_, 1);
+  if (options_.preconditioner == Preconditioner::OneLevel) {
+    HYPRE_BoomerAMGSetMaxLevels(precond_, 1);  // the fine level is the coarsest: one sweep of its smoother
+  } else if (options_.smoothing == Smoothing::ForwardBackward) {
+    HYPRE_BoomerAMGSetCycleRelaxType(precond_, 3, 1);  // hybrid Gauss-Seidel forward, on the way down
+    HYPRE_BoomerAMGSetCycleRelaxType(precond_, 4, 2);  // and backward on the way up
+  }
+  HYPRE_BoomerAMGSetStrongThreshold(precond_, options_.strong_threshold);
+  HYPRE_BoomerAMGSetTol(precond_, 0.0);
+  HYPRE_BoomerAMGSetMaxIter(precond_, 1);
+  HYPRE_BoomerAMGSetPrintLevel(precond_, 0);
+}
+
+std::pair<int, double> HypreSolver::iterate(HYPRE_ParCSRMatrix a, HYPRE_ParVector b, HYPRE_ParVector x) {
   const KrylovApi& k = krylov(options_.method);
-  if (!fresh && tolerance_changed_) k.set_tolerance(solver_, options_.tolerance);
-  tolerance_changed_ = false;
-  if (fresh) {
+  if (solver_ == nullptr) {
+    create_preconditioner();
     k.create(comm_, &solver_);
     k.set_tolerance(solver_, options_.tolerance);
     k.set_max_iterations(solver_, options_.max_iterations);
     if (options_.method == Method::PCG) HYPRE_ParCSRPCGSetTwoNorm(solver_, 1);
     if (options_.method == Method::GMRES) HYPRE_ParCSRGMRESSetKDim(solver_, 30);
     k.set_preconditioner(solver_, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, precond_);
-    check(k.setup(solver_, parcsr, bp, xp), name_ + " " + k.name + " setup");
+    check(k.setup(solver_, a, b, x), name_ + " " + k.name + " setup");
+  } else if (tolerance_changed_) {
+    k.set_tolerance(solver_, options_.tolerance);
   }
-  check(k.solve(solver_, parcsr, bp, xp), name_ + " " + k.name + " solve");
+  tolerance_changed_ = false;
+  check(k.solve(solver_, a, b, x), name_ + " " + k.name + " solve");
+  HYPRE_Int iterations = 0;
+  HYPRE_Real residual = 0;
   k.iterations(solver_, &iterations);
   k.residual(solver_, &residual);
-  std::vector<HYPRE_BigInt> rows(x.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = lo + static_cast<HYPRE_BigInt>(r);
-  check(HYPRE_IJVectorGetValues(xv, static_cast<HYPRE_Int>(x.size()), rows.data(), x.data()), name_ + " solution");
-  HYPRE_IJVectorDestroy(bv);
-  HYPRE_IJVectorDestroy(xv);
-  report.iterations = iterations;
-  report.relative_residual = residual;
-  report.converged = residual <= options_.tolerance * 1.0000001 || iterations == 0;
-  return report;
+  return {static_cast<int>(iterations), residual};
 }
 
 void HypreSolver::set_tolerance(double t) {
