@@ -66,7 +66,7 @@ TEST_CASE("each preconditioner solves a diagonally dominant system to its tolera
     CHECK(r.relative_residual <= 1e-10);
     // max |x - x*| <= |A^-1| |r| with |A^-1| <= 1 / (its smallest eigenvalue, above the shift 4).
     CHECK(largest_difference(x, exact) <= r.relative_residual * norm(b) / 4);
-    CHECK(solver.preconditioner() == p);
+    CHECK(solver.active_preconditioner() == p);
     // One sweep is enough on this system: its iterations are few, as the V-cycle's are.
     CHECK(r.iterations <= 20);
   }
@@ -89,7 +89,7 @@ TEST_CASE("both V-cycle smoothings keep the Poisson iterations few", "[hypre]") 
   CHECK(one_way < 2 * symmetric);
 }
 
-TEST_CASE("a one-sweep solve that does not converge is done again with the V-cycle, which stays", "[hypre]") {
+TEST_CASE("a one-sweep solve that does not converge is done again with the V-cycle, which that matrix keeps", "[hypre]") {
   const int n = 129;
   const SparseMatrix a = laplacian(n, 0.0);  // Poisson: one Gauss-Seidel sweep needs hundreds of iterations
   const std::vector<double> exact = smooth_field(n), b = a.multiply(exact);
@@ -99,13 +99,22 @@ TEST_CASE("a one-sweep solve that does not converge is done again with the V-cyc
   CHECK(r.converged);
   CHECK(r.relative_residual <= 1e-10);
   CHECK(r.iterations > 30);  // the 30 of the sweep, then the V-cycle's
-  CHECK(solver.preconditioner() == HypreSolver::Preconditioner::Multigrid);
+  CHECK(solver.active_preconditioner() == HypreSolver::Preconditioner::Multigrid);
   // max |x - x*| <= |A^-1| |r|, |A^-1| = 1 / lambda_min = 1 / (8 sin^2(pi / (2 (n + 1)))).
   const double lambda_min = 8 * std::pow(std::sin(M_PI / (2 * (n + 1))), 2);
   CHECK(largest_difference(x, exact) <= r.relative_residual * norm(b) / lambda_min);
-  // The next solve of a changed matrix starts with the V-cycle.
+  // Another solve of the same matrix starts with the V-cycle.
   std::vector<double> y(b.size(), 0.0);
-  const LinearSolveReport again = solver.solve(a, b, y, true);
-  CHECK(again.converged);
-  CHECK(again.iterations <= 20);
+  const LinearSolveReport same = solver.solve(a, b, y, false);
+  CHECK(same.converged);
+  CHECK(same.iterations <= 20);
+  // A changed matrix starts again with the preconditioner asked for (so that a step's solves do
+  // not depend on the steps before it, and a restarted run repeats them).
+  std::vector<double> z(b.size(), 0.0);
+  const LinearSolveReport changed = solver.solve(a, b, z, true);
+  CHECK(changed.converged);
+  CHECK(changed.iterations > 30);
+  solver.set_preconditioner(HypreSolver::Preconditioner::Multigrid);
+  std::vector<double> w(b.size(), 0.0);
+  CHECK(solver.solve(a, b, w, true).iterations <= 20);
 }

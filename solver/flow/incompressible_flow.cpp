@@ -22,16 +22,12 @@ double magnitude(const Component& component) {
 
 // BoomerAMG's strong threshold: 0.25 in 2D, 0.5 in 3D (hypre's advice for 3D; the lid-driven
 // 65^3 cube: 8.87 instead of 11.70 us per point per step, the same iterations and solution).
-// Momentum is preconditioned by one Gauss-Seidel sweep: its few iterations a step did not pay
-// for an AMG set-up a step (the 128^2 cavity: 0.34 s instead of 0.70 s of momentum solves in 50
-// steps; DFG 2D-1 at local pseudo-time steps: 2.3 s instead of 3.7 s in 300). The pressure's
+// The momentum preconditioner is chosen each step (momentum_preconditioner); the pressure's
 // V-cycle smooths forward down and backward up (set_overset: symmetrically on overset grids).
 template <int D>
 IncompressibleFlow<D>::IncompressibleFlow(const Mesh& mesh, std::vector<BoundaryCondition<D>> patches, FlowOptions options, MPI_Comm comm)
     : mesh_(mesh), comm_(comm), patches_(std::move(patches)), opt_(options),
-      momentum_solver_("momentum",
-                       {HypreSolver::Method::GMRES, options.momentum_tolerance, 200, D == 3 ? 0.5 : 0.25, HypreSolver::Preconditioner::OneLevel},
-                       comm),
+      momentum_solver_("momentum", {HypreSolver::Method::GMRES, options.momentum_tolerance, 200, D == 3 ? 0.5 : 0.25}, comm),
       pressure_solver_("pressure",
                        {HypreSolver::Method::GMRES, options.pressure_tolerance, 500, D == 3 ? 0.5 : 0.25, HypreSolver::Preconditioner::Multigrid,
                         HypreSolver::Smoothing::ForwardBackward},
@@ -377,6 +373,28 @@ double IncompressibleFlow<D>::pressure_change_spread(const std::vector<double>& 
   return part_->max(highest) + part_->max(-lowest);
 }
 
+// One Gauss-Seidel sweep preconditions the momentum solves while the mean over the solved rows
+// of sum_{j != k} |a_kj| / |a_kk| (Jacobi's contraction of the row) is at most 0.97; a V-cycle
+// where it is closer to 1 (viscous-dominated rows: nu dt / h^2 >> 1). The sweep needs no set-up,
+// which the few iterations of a step did not pay for: the 129^2 cavity at dt 1/128 (mean 0.78)
+// took 0.34 s of momentum solves in 50 steps instead of 0.70 s, DFG 2D-1 at its local pseudo-time
+// steps (0.67) 2.3 s in 300 instead of 3.7 s; the 257^2 cavity at dt 0.01 (0.946) 7 % less time
+// a step; the 513^2 one at dt 0.01 (0.986) 6 % more, 22 iterations a solve instead of 6.
+template <int D>
+HypreSolver::Preconditioner IncompressibleFlow<D>::momentum_preconditioner(const Momentum& m) const {
+  const auto& rows = m.matrix->row_start();
+  double ratios = 0, count = 0;
+  for (std::size_t k = part_->first(); k < part_->last(); ++k) {
+    if (!solved(k)) continue;
+    double diagonal = 0, off = 0;
+    for (std::size_t e = rows[k - part_->first()]; e < rows[k - part_->first() + 1]; ++e)
+      (static_cast<std::size_t>(m.matrix->cols()[e]) == k ? diagonal : off) += std::abs(m.matrix->values()[e]);
+    ratios += off / diagonal, count += 1;
+  }
+  ratios = part_->sum(ratios), count = part_->sum(count);
+  return count > 0 && ratios <= 0.97 * count ? HypreSolver::Preconditioner::OneLevel : HypreSolver::Preconditioner::Multigrid;
+}
+
 template <int D>
 double IncompressibleFlow<D>::largest_change(const Components& before, std::size_t offset, bool per_time) const {
   double change = 0;
@@ -419,6 +437,7 @@ StepReport IncompressibleFlow<D>::step(const std::function<void(int outer)>& bef
     // time derivative needs), so interpolating them at the new weights would mix the two.
     if (block_motion_.empty() || outer > 0) interpolate_receptors(vel_);
     Momentum m = assemble_momentum(c0, c1, c2, bdf2 && outer == 0);
+    momentum_solver_.set_preconditioner(momentum_preconditioner(m));
     // Predictor: momentum with the current pressure gradient; on a non-orthogonal mesh solved
     // again with the non-orthogonal diffusion from its own velocity (FlowOptions).
     std::vector<Vector> grad_p;

@@ -325,6 +325,9 @@ class IncompressibleFlow {
   // max over owned nodes (all ranks) but holes of |v - before|, divided by the node's time step if
   // `per_time`; before holds nodes from `offset` on.
   double pressure_change_spread(const std::vector<double>& p_before) const;  // collective
+  // The momentum solves' preconditioner for matrix m (collective): one Gauss-Seidel sweep where
+  // the rows are strongly diagonally dominant, the V-cycle otherwise.
+  HypreSolver::Preconditioner momentum_preconditioner(const Momentum& m) const;
   double largest_change(const Components& before, std::size_t offset, bool per_time) const;  // outer < 0: the state a step starts from (collective)
   // The first node over all ranks (owned ones only) where `bad` holds, and its value there:
   // nodes() when none (collective).

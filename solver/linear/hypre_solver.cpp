@@ -102,6 +102,7 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
   if (matrix_changed || !matrix_ || rows_ != a.rows()) {
     destroy_solver();
     destroy_matrix();
+    active_ = options_.preconditioner;
     rows_ = a.rows();
     check(HYPRE_IJMatrixCreate(comm_, lo, hi, lo, hi, &matrix_), "matrix create");
     HYPRE_IJMatrixSetObjectType(matrix_, HYPRE_PARCSR);
@@ -138,11 +139,11 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
   }
 
   auto [iterations, residual] = iterate(parcsr, bp, xp);
-  if (residual > options_.tolerance * 1.0000001 && options_.preconditioner == Preconditioner::OneLevel) {
+  if (residual > options_.tolerance * 1.0000001 && active_ == Preconditioner::OneLevel) {
     spdlog::warn("the {} solve did not converge in {} iterations with one Gauss-Seidel sweep as preconditioner (relative residual {:.2e}, "
-                 "tolerance {:.1e}): it is done again with the AMG V-cycle, which the {} solves use from now on",
-                 name_, iterations, residual, options_.tolerance, name_);
-    options_.preconditioner = Preconditioner::Multigrid;
+                 "tolerance {:.1e}): it is done again with the AMG V-cycle",
+                 name_, iterations, residual, options_.tolerance);
+    active_ = Preconditioner::Multigrid;
     destroy_solver();
     const auto [more, final_residual] = iterate(parcsr, bp, xp);
     iterations += more, residual = final_residual;
@@ -162,7 +163,7 @@ void HypreSolver::create_preconditioner() {
   HYPRE_BoomerAMGSetAggNumLevels(precond_, 1);
   HYPRE_BoomerAMGSetRelaxType(precond_, 6);  // hybrid symmetric Gauss-Seidel (on the coarsest level too)
   HYPRE_BoomerAMGSetNumSweeps(precond_, 1);
-  if (options_.preconditioner == Preconditioner::OneLevel) {
+  if (active_ == Preconditioner::OneLevel) {
     HYPRE_BoomerAMGSetMaxLevels(precond_, 1);  // the fine level is the coarsest: one sweep of its smoother
   } else if (options_.smoothing == Smoothing::ForwardBackward) {
     HYPRE_BoomerAMGSetCycleRelaxType(precond_, 3, 1);  // hybrid Gauss-Seidel forward, on the way down

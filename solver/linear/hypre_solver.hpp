@@ -27,9 +27,9 @@ class HypreSolver {
  public:
   enum class Method { PCG, BiCGSTAB, GMRES };
   // Multigrid: a BoomerAMG V-cycle. OneLevel: one symmetric hybrid Gauss-Seidel sweep, with no
-  // coarsening to set up; for diagonally dominant systems (momentum at CFL ~1). A OneLevel solve
-  // that does not converge in max_iterations is done again from where it stopped with the V-cycle,
-  // which the solver keeps from then on (it says so once).
+  // coarsening to set up; for strongly diagonally dominant systems (momentum at CFL ~1). A
+  // OneLevel solve that does not converge in max_iterations is done again from where it stopped
+  // with the V-cycle, which the solves of the same matrix keep (it says so).
   enum class Preconditioner { Multigrid, OneLevel };
   // The V-cycle's smoothing. Symmetric: a symmetric Gauss-Seidel sweep (forward then backward) on
   // every level on the way down and on the way up. ForwardBackward: a forward sweep down and a
@@ -55,10 +55,13 @@ class HypreSolver {
   LinearSolveReport solve(const SparseMatrix& a, const std::vector<double>& b, std::vector<double>& x,
                           bool matrix_changed = true, long first_row = 0);
   const std::string& name() const { return name_; }
-  // BoomerAMG's strong threshold and smoothing from the next solve whose matrix changed on.
+  // BoomerAMG's strong threshold, smoothing and the preconditioner from the next solve whose
+  // matrix changed on.
   void set_strong_threshold(double t) { options_.strong_threshold = t; }
   void set_smoothing(Smoothing s) { options_.smoothing = s; }
-  Preconditioner preconditioner() const { return options_.preconditioner; }
+  void set_preconditioner(Preconditioner p) { options_.preconditioner = p; }
+  // The one the last solve ended with (the V-cycle after a OneLevel one fell back to it).
+  Preconditioner active_preconditioner() const { return active_; }
   // The relative residual of the solves from the next one on.
   void set_tolerance(double t);
 
@@ -76,6 +79,7 @@ class HypreSolver {
   HYPRE_Solver precond_ = nullptr;  // BoomerAMG (one level or a V-cycle)
   std::size_t rows_ = 0;
   bool tolerance_changed_ = false;  // since the Krylov solver was told
+  Preconditioner active_ = Preconditioner::Multigrid;  // that of solver_
 };
 
 }  // namespace towtank
