@@ -140,9 +140,11 @@ LinearSolveReport HypreSolver::solve(const SparseMatrix& a, const std::vector<do
 
   auto [iterations, residual] = iterate(parcsr, bp, xp);
   if (residual > options_.tolerance * 1.0000001 && active_ == Preconditioner::OneLevel) {
-    spdlog::warn("the {} solve did not converge in {} iterations with one Gauss-Seidel sweep as preconditioner (relative residual {:.2e}, "
-                 "tolerance {:.1e}): it is done again with the AMG V-cycle",
-                 name_, iterations, residual, options_.tolerance);
+    if (!fallback_told_)
+      spdlog::warn("the {} solve did not converge in {} iterations with one Gauss-Seidel sweep as preconditioner (relative residual {:.2e}, "
+                   "tolerance {:.1e}): it is done again with the AMG V-cycle (said once; the solve still goes to its tolerance)",
+                   name_, iterations, residual, options_.tolerance);
+    fallback_told_ = true;
     active_ = Preconditioner::Multigrid;
     destroy_solver();
     const auto [more, final_residual] = iterate(parcsr, bp, xp);

@@ -29,7 +29,7 @@ class HypreSolver {
   // Multigrid: a BoomerAMG V-cycle. OneLevel: one symmetric hybrid Gauss-Seidel sweep, with no
   // coarsening to set up; for strongly diagonally dominant systems (momentum at CFL ~1). A
   // OneLevel solve that does not converge in max_iterations is done again from where it stopped
-  // with the V-cycle, which the solves of the same matrix keep (it says so).
+  // with the V-cycle, which the solves of the same matrix keep (the log says so the first time).
   enum class Preconditioner { Multigrid, OneLevel };
   // The V-cycle's smoothing. Symmetric: a symmetric Gauss-Seidel sweep (forward then backward) on
   // every level on the way down and on the way up. ForwardBackward: a forward sweep down and a
@@ -80,6 +80,7 @@ class HypreSolver {
   std::size_t rows_ = 0;
   bool tolerance_changed_ = false;  // since the Krylov solver was told
   Preconditioner active_ = Preconditioner::Multigrid;  // that of solver_
+  bool fallback_told_ = false;                         // the log has said a OneLevel solve fell back
 };
 
 }  // namespace towtank
