@@ -461,6 +461,9 @@ GP
 cylinder_shedding() {
   # Far field at 50 D; RADIUS=25 at the sides of Wu & Shu's 50 D square (their Re 100 domain).
   # RE=200: cases/cylinder_re200 (no published values at Re 200 in ../shared/validation/).
+  # St against Williamson's fit (1988, Phys. Fluids 31, 2742: St = -3.3265 / Re + 0.1816 +
+  # 1.6e-4 Re, quoted, not in ../shared), fitted to parallel laminar shedding up to Re ~180:
+  # at Re 200 an extrapolation.
   local re=${RE:-100} radius=${RADIUS:-50} n=(49 97 193)
   local src=cases/cylinder_re$re out=validation/cylinder_re$re
   [ -f "$src/case.yaml" ] || { echo "validate.sh: no $src/case.yaml (RE is 100 or 200)" >&2; exit 2; }
@@ -475,6 +478,8 @@ cylinder_shedding() {
     converge "$out" c_D_mean
     converge "$out" c_L_amplitude
   } | tee "$out/summary.txt"
+  versus "St (Williamson's 1988 fit)" "$(figure "$out/g3/figures.txt" strouhal)" \
+    "$(awk -v r="$re" 'BEGIN {printf "%.4f", -3.3265 / r + 0.1816 + 1.6e-4 * r}')" 2 | tee -a "$out/summary.txt"
   if [ "$re" = 100 ]; then
     local cd cl
     cd=$(figure "$out/g3/figures.txt" c_D_mean)

@@ -182,27 +182,19 @@ std::pair<int, double> HypreSolver::iterate(HYPRE_ParCSRMatrix a, HYPRE_ParVecto
   if (solver_ == nullptr) {
     create_preconditioner();
     k.create(comm_, &solver_);
-    k.set_tolerance(solver_, options_.tolerance);
     k.set_max_iterations(solver_, options_.max_iterations);
     if (options_.method == Method::PCG) HYPRE_ParCSRPCGSetTwoNorm(solver_, 1);
     if (options_.method == Method::GMRES) HYPRE_ParCSRGMRESSetKDim(solver_, 30);
     k.set_preconditioner(solver_, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, precond_);
     check(k.setup(solver_, a, b, x), name_ + " " + k.name + " setup");
-  } else if (tolerance_changed_) {
-    k.set_tolerance(solver_, options_.tolerance);
   }
-  tolerance_changed_ = false;
+  k.set_tolerance(solver_, options_.tolerance);  // (set_tolerance may have changed it since the set-up)
   check(k.solve(solver_, a, b, x), name_ + " " + k.name + " solve");
   HYPRE_Int iterations = 0;
   HYPRE_Real residual = 0;
   k.iterations(solver_, &iterations);
   k.residual(solver_, &residual);
   return {static_cast<int>(iterations), residual};
-}
-
-void HypreSolver::set_tolerance(double t) {
-  tolerance_changed_ = tolerance_changed_ || t != options_.tolerance;
-  options_.tolerance = t;
 }
 
 }  // namespace towtank

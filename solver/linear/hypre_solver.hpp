@@ -63,7 +63,7 @@ class HypreSolver {
   // The one the last solve ended with (the V-cycle after a OneLevel one fell back to it).
   Preconditioner active_preconditioner() const { return active_; }
   // The relative residual of the solves from the next one on.
-  void set_tolerance(double t);
+  void set_tolerance(double t) { options_.tolerance = t; }
 
  private:
   void destroy_matrix();
@@ -78,7 +78,6 @@ class HypreSolver {
   HYPRE_Solver solver_ = nullptr;   // Krylov
   HYPRE_Solver precond_ = nullptr;  // BoomerAMG (one level or a V-cycle)
   std::size_t rows_ = 0;
-  bool tolerance_changed_ = false;  // since the Krylov solver was told
   Preconditioner active_ = Preconditioner::Multigrid;  // that of solver_
   bool fallback_told_ = false;                         // the log has said a OneLevel solve fell back
 };
