@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 #include "shared/error.hpp"
 #include "solver/flow/momentum_rows.hpp"
 
@@ -336,12 +338,23 @@ LinearSolveReport IncompressibleFlow<D>::solve(HypreSolver& solver, const Sparse
   if (bad < mesh_.nodes())
     throw DivergenceError("the flow diverged at " + when + ": the " + equation + " equation's right-hand side is " + std::to_string(value) + " at " +
                           where(bad) + ". Reduce the time step (CFL), or check the boundary conditions there.");
+  LinearSolveReport r;
   try {
-    return solver.solve(a, b, x, changed, static_cast<long>(part_->first()));
+    r = solver.solve(a, b, x, changed, static_cast<long>(part_->first()));
   } catch (const std::runtime_error& e) {
     throw DivergenceError("the flow diverged at " + when + ": the " + equation + " solve failed (" + e.what() +
                           "). Reduce the time step (CFL), or check the boundary conditions.");
   }
+  // A solve stopped by its iteration limit leaves the step less converged than the case asks: said
+  // once for each solver (the residual history shows the iterations of every step).
+  bool& told = &solver == &pressure_solver_ ? pressure_limit_told_ : momentum_limit_told_;
+  if (!r.converged && !told)
+    spdlog::warn("{}: the {} solve stopped at {} iterations with a relative residual of {:.2e}, above its tolerance {:.1e}; the step goes on "
+                 "with that solution (said once for the {} solves). If it repeats, reduce the time step, check the grid's quality "
+                 "(towtank grid info GRID.x), or raise solver.{}_tolerance",
+                 when, equation, r.iterations, r.relative_residual, solver.tolerance(), solver.name(), solver.name());
+  told = told || !r.converged;
+  return r;
 }
 
 template <int D>

@@ -443,6 +443,7 @@ class IncompressibleFlow {
   std::vector<std::size_t> receptor_entry_;       // per overset_.donors entry: its entry in the receptor's row (npos: fixed donor)
   SparseMatrix pressure_matrix_;
   HypreSolver momentum_solver_, pressure_solver_;
+  bool momentum_limit_told_ = false, pressure_limit_told_ = false;  // solve: a solve stopped by its iteration limit
   std::function<Vector(const Vector&, double)> source_;
   // Moving grids (move_grids): per block, per node, per face and boundary face (empty when no
   // block moves).

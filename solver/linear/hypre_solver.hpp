@@ -55,6 +55,7 @@ class HypreSolver {
   LinearSolveReport solve(const SparseMatrix& a, const std::vector<double>& b, std::vector<double>& x,
                           bool matrix_changed = true, long first_row = 0);
   const std::string& name() const { return name_; }
+  double tolerance() const { return options_.tolerance; }
   // BoomerAMG's strong threshold, smoothing and the preconditioner from the next solve whose
   // matrix changed on.
   void set_strong_threshold(double t) { options_.strong_threshold = t; }
